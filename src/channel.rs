@@ -1,0 +1,560 @@
+//! The channel engine: the air, per-node carrier sense, the lower-MAC slot countdown
+//! of every pending transmission, propagation, SINR decoding, and delivery of decoded
+//! frames only. Sans-IO: the driver calls [`ChannelEngine::advance`] with the next
+//! instant and feeds uplinks with [`ChannelEngine::handle_uplink`].
+
+use crate::metrics::{Metrics, RxOutcome};
+use crate::mobility::Kinematics;
+use crate::phy::mw_to_dbm;
+use crate::protocol::{Downlink, NodeId, NodeKind, RxInfo, TxRequest, Uplink};
+use crate::rng::{link_key, link_rng};
+use crate::scenario::Scenario;
+use crate::time::SimTime;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+use std::sync::Arc;
+
+/// Why an uplink was refused. The run goes on; the message is counted and dropped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum UplinkError {
+    /// The sender id is not a node of this scenario.
+    #[error("unknown node id {0}")]
+    UnknownNode(NodeId),
+    /// A field is outside its allowed range.
+    #[error("node {node}: field `{field}` = {value} is out of range ({allowed})")]
+    OutOfRange {
+        /// Sender.
+        node: NodeId,
+        /// Field name.
+        field: &'static str,
+        /// Value.
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+}
+
+/// A transmission waiting for the medium at its node.
+#[derive(Debug, Clone)]
+struct PendingTx {
+    req: TxRequest,
+    /// Backoff slots still to count down.
+    remaining: u32,
+    /// Start of the countdown (first slot boundary), while counting.
+    count_start: Option<SimTime>,
+    /// Scheduled fire instant, while counting.
+    fire_at: Option<SimTime>,
+    /// Bumped on every reschedule: stale fire events are ignored.
+    version: u64,
+}
+
+#[derive(Debug, Clone)]
+struct Radio {
+    kind: NodeKind,
+    kin: Kinematics,
+    /// Transmissions so far (keys this node's link draws).
+    tx_seq: u64,
+    /// Index into `air` of the frame this node is transmitting.
+    transmitting: Option<u64>,
+    busy: bool,
+    idle_since: SimTime,
+    pending: Option<PendingTx>,
+    /// Frame id this receiver is locked on and its minimum SINR so far (linear).
+    lock: Option<(u64, f64)>,
+    total_mw: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Link {
+    mw: f64,
+    dbm: f64,
+    distance_m: f64,
+    los: bool,
+    outcome: RxOutcome,
+}
+
+#[derive(Debug, Clone)]
+struct OnAir {
+    id: u64,
+    tx: NodeId,
+    req: TxRequest,
+    start: SimTime,
+    end: SimTime,
+    links: Vec<Link>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Event {
+    /// Class 0: a frame ends (processed before any start at the same instant).
+    FrameEnd(u64),
+    /// Class 1: a pending transmission's countdown expires.
+    Fire(NodeId, u64),
+}
+
+/// Counters of the engine itself.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct EngineStats {
+    /// Uplinks refused (unknown node, out-of-range field).
+    pub rejected_uplinks: u64,
+    /// Requests replaced before going on air.
+    pub replaced_requests: u64,
+    /// Requests cancelled before going on air.
+    pub cancelled_requests: u64,
+}
+
+/// The air and everything on it.
+pub struct ChannelEngine {
+    sc: Arc<Scenario>,
+    radios: Vec<Radio>,
+    air: Vec<OnAir>,
+    events: BinaryHeap<Reverse<(SimTime, Event, u64)>>,
+    seq: u64,
+    next_frame_id: u64,
+    link_key: u64,
+    now: SimTime,
+    positions: Vec<(f64, f64)>,
+    positions_at: Option<SimTime>,
+    out: Vec<(NodeId, Downlink)>,
+    /// Ground-truth metrics.
+    pub metrics: Metrics,
+    /// Engine counters.
+    pub stats: EngineStats,
+}
+
+impl ChannelEngine {
+    /// A channel for the scenario, every node at the origin until it reports.
+    pub fn new(sc: Arc<Scenario>) -> ChannelEngine {
+        let n = sc.nodes() as usize;
+        let radios = (0..sc.nodes())
+            .map(|id| Radio {
+                kind: sc.kind(id),
+                kin: Kinematics::fixed(0.0, 0.0),
+                tx_seq: 0,
+                transmitting: None,
+                busy: false,
+                idle_since: SimTime::ZERO,
+                pending: None,
+                lock: None,
+                total_mw: 0.0,
+            })
+            .collect();
+        ChannelEngine {
+            link_key: link_key(sc.seed),
+            metrics: Metrics::new(&sc),
+            radios,
+            air: Vec::new(),
+            events: BinaryHeap::new(),
+            seq: 0,
+            next_frame_id: 0,
+            now: SimTime::ZERO,
+            positions: vec![(0.0, 0.0); n],
+            positions_at: None,
+            out: Vec::new(),
+            stats: EngineStats::default(),
+            sc,
+        }
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Arc<Scenario> {
+        &self.sc
+    }
+
+    /// The current instant.
+    pub fn now(&self) -> SimTime {
+        self.now
+    }
+
+    /// Number of frames on air now.
+    pub fn frames_on_air(&self) -> usize {
+        self.air.len()
+    }
+
+    /// Whether the medium is busy at a node (carrier sense, own transmission included).
+    pub fn is_busy(&self, node: NodeId) -> bool {
+        self.radios.get(node as usize).is_some_and(|r| r.busy)
+    }
+
+    fn push(&mut self, t: SimTime, e: Event) {
+        self.seq += 1;
+        self.events.push(Reverse((t, e, self.seq)));
+    }
+
+    fn is_live(&self, e: &Event) -> bool {
+        match *e {
+            Event::FrameEnd(_) => true,
+            Event::Fire(n, v) => self.radios[n as usize].pending.as_ref().is_some_and(|p| p.version == v),
+        }
+    }
+
+    /// The instant of the next channel event, if any (stale events are skipped).
+    pub fn next_event_time(&mut self) -> Option<SimTime> {
+        while let Some(Reverse((t, e, _))) = self.events.peek() {
+            if self.is_live(e) {
+                return Some(*t);
+            }
+            self.events.pop();
+        }
+        None
+    }
+
+    /// Apply one uplink of node `from` at the current instant.
+    pub fn handle_uplink(&mut self, from: NodeId, up: Uplink) -> Result<(), UplinkError> {
+        let r = self.check_uplink(from, &up);
+        if r.is_err() {
+            self.stats.rejected_uplinks += 1;
+            return r;
+        }
+        let now = self.now;
+        match up {
+            Uplink::Kinematics(k) => {
+                self.radios[from as usize].kin = k;
+                self.positions_at = None;
+            }
+            Uplink::Tx(req) => {
+                let radio = &mut self.radios[from as usize];
+                let version = match radio.pending.take() {
+                    Some(old) => {
+                        self.stats.replaced_requests += 1;
+                        old.version + 1
+                    }
+                    None => 0,
+                };
+                radio.pending = Some(PendingTx {
+                    req,
+                    remaining: req.backoff_slots,
+                    count_start: None,
+                    fire_at: None,
+                    version,
+                });
+                self.schedule(from, now, true);
+            }
+            Uplink::CancelTx { req_id } => {
+                let radio = &mut self.radios[from as usize];
+                if radio.pending.as_ref().is_some_and(|p| p.req.req_id == req_id) {
+                    radio.pending = None;
+                    self.stats.cancelled_requests += 1;
+                }
+            }
+            Uplink::Generated { msg_id, gen_time } => {
+                self.ensure_positions(now);
+                self.metrics.on_generated(from, msg_id, gen_time, &self.positions);
+            }
+            Uplink::State(s) => self.metrics.on_state(from, s),
+        }
+        Ok(())
+    }
+
+    fn check_uplink(&self, from: NodeId, up: &Uplink) -> Result<(), UplinkError> {
+        let n = self.sc.nodes();
+        if from >= n {
+            return Err(UplinkError::UnknownNode(from));
+        }
+        let bad = |field: &'static str, value: String, allowed: &'static str| {
+            Err(UplinkError::OutOfRange { node: from, field, value, allowed })
+        };
+        match up {
+            Uplink::Kinematics(k) => {
+                let lim = self.sc.grid.radius_m * 1.001 + 1.0;
+                if !(k.x_m.is_finite() && k.y_m.is_finite()) || k.x_m.hypot(k.y_m) > lim {
+                    return bad("position", format!("({}, {})", k.x_m, k.y_m), "inside the area");
+                }
+                if !(k.vx_mps.is_finite() && k.vy_mps.is_finite()) || k.vx_mps.hypot(k.vy_mps) > 200.0 {
+                    return bad("velocity", format!("({}, {})", k.vx_mps, k.vy_mps), "|v| <= 200 m/s");
+                }
+            }
+            Uplink::Tx(req) => {
+                if !(req.tx_power_dbm.is_finite() && (-30.0..=40.0).contains(&req.tx_power_dbm)) {
+                    return bad("tx_power_dbm", req.tx_power_dbm.to_string(), "[-30, 40] dBm");
+                }
+                if req.backoff_slots > self.sc.cw.cw_max {
+                    return bad("backoff_slots", req.backoff_slots.to_string(), "[0, cw_max]");
+                }
+                if req.frame.sender != from {
+                    return bad("frame.sender", req.frame.sender.to_string(), "the sending node's id");
+                }
+                if req.frame.origin >= self.sc.vehicles {
+                    return bad("frame.origin", req.frame.origin.to_string(), "a vehicle id");
+                }
+                if req.aifs.as_nanos() > 1_000_000_000 {
+                    return bad("aifs", req.aifs.as_nanos().to_string(), "<= 1 s");
+                }
+            }
+            Uplink::Generated { gen_time, .. } => {
+                if from >= self.sc.vehicles {
+                    return bad("node", from.to_string(), "only vehicles generate beacons");
+                }
+                if *gen_time != self.now {
+                    return bad("gen_time", gen_time.to_string(), "the current instant");
+                }
+            }
+            Uplink::CancelTx { .. } | Uplink::State(_) => {}
+        }
+        Ok(())
+    }
+
+    /// Start (or restart) the countdown of a node's pending request if its medium is idle.
+    fn schedule(&mut self, node: NodeId, now: SimTime, fresh: bool) {
+        let slot = self.sc.slot.as_nanos().max(1);
+        let immediate = self.sc.immediate_access;
+        let r = &mut self.radios[node as usize];
+        if r.busy {
+            return;
+        }
+        let idle_since = r.idle_since;
+        let Some(p) = r.pending.as_mut() else { return };
+        if p.fire_at.is_some() {
+            return;
+        }
+        let base = idle_since + p.req.aifs;
+        // A request made at `now` starts counting at the first slot boundary after `now`.
+        let (start, remaining) = if base > now {
+            (base, p.remaining)
+        } else {
+            let k = (now.0 - base.0) / slot + 1;
+            let b = SimTime(base.0 + k * slot);
+            (b, if immediate && fresh { 0 } else { p.remaining })
+        };
+        p.remaining = remaining;
+        let fire = SimTime(start.0 + remaining as u64 * slot);
+        p.count_start = Some(start);
+        p.fire_at = Some(fire);
+        p.version += 1;
+        let v = p.version;
+        self.push(fire, Event::Fire(node, v));
+    }
+
+    /// Freeze a node's countdown because its medium went busy at `now`.
+    fn freeze(&mut self, node: NodeId, now: SimTime) {
+        let slot = self.sc.slot.as_nanos().max(1);
+        let r = &mut self.radios[node as usize];
+        let Some(p) = r.pending.as_mut() else { return };
+        if let (Some(start), Some(_)) = (p.count_start, p.fire_at) {
+            if now > start {
+                let passed = ((now.0 - start.0) / slot).min(p.remaining as u64) as u32;
+                p.remaining -= passed;
+            }
+            p.count_start = None;
+            p.fire_at = None;
+            p.version += 1;
+        }
+    }
+
+    fn ensure_positions(&mut self, t: SimTime) {
+        if self.positions_at != Some(t) {
+            for (p, r) in self.positions.iter_mut().zip(&self.radios) {
+                *p = r.kin.position_at(t);
+            }
+            self.positions_at = Some(t);
+        }
+    }
+
+    /// Recompute summed power and carrier sense at every node after the air changed.
+    fn update_sensing(&mut self, now: SimTime) {
+        let cca = self.sc.phy.cca_mw;
+        for j in 0..self.radios.len() {
+            let total: f64 = self.air.iter().map(|f| f.links[j].mw).sum();
+            let r = &mut self.radios[j];
+            r.total_mw = total;
+            let busy = r.transmitting.is_some() || total >= cca;
+            if busy != r.busy {
+                r.busy = busy;
+                self.metrics.on_busy(j as NodeId, now, busy);
+                if busy {
+                    self.freeze(j as NodeId, now);
+                } else {
+                    self.radios[j].idle_since = now;
+                    self.schedule(j as NodeId, now, false);
+                }
+            }
+        }
+    }
+
+    /// Process every channel event at `t` (frame ends, then the batch of starts) and
+    /// return the downlinks of this instant in order. `t` must not precede `now`.
+    pub fn advance(&mut self, t: SimTime) -> Vec<(NodeId, Downlink)> {
+        debug_assert!(t >= self.now);
+        self.now = t;
+        // Events are ordered by (time, kind): every frame end at `t` precedes every start.
+        let mut ended = false;
+        while let Some(Reverse((et, Event::FrameEnd(id), _))) = self.events.peek().copied() {
+            if et != t {
+                break;
+            }
+            self.events.pop();
+            self.end_frame(id, t);
+            ended = true;
+        }
+        if ended {
+            // May resume countdowns; with zero AIFS and backoff one can expire at `t`.
+            self.update_sensing(t);
+        }
+        let mut batch: Vec<NodeId> = Vec::new();
+        while let Some(Reverse((et, e, _))) = self.events.peek().copied() {
+            if et != t {
+                break;
+            }
+            self.events.pop();
+            if let Event::Fire(n, _) = e {
+                if self.is_live(&e) {
+                    batch.push(n);
+                }
+            }
+        }
+        if !batch.is_empty() {
+            batch.sort_unstable();
+            batch.dedup();
+            self.start_frames(&batch, t);
+        }
+        std::mem::take(&mut self.out)
+    }
+
+    fn start_frames(&mut self, batch: &[NodeId], t: SimTime) {
+        self.ensure_positions(t);
+        let airtime = self.sc.phy.airtime.max(crate::time::SimDuration(1));
+        let n = self.radios.len();
+        let first_new = self.air.len();
+        for &i in batch {
+            let p = self.radios[i as usize].pending.take().expect("live fire has a request");
+            let id = self.next_frame_id;
+            self.next_frame_id += 1;
+            let r = &mut self.radios[i as usize];
+            let tx_seq = r.tx_seq;
+            r.tx_seq += 1;
+            let (xi, yi) = self.positions[i as usize];
+            let mut links = Vec::with_capacity(n);
+            for j in 0..n {
+                if j == i as usize {
+                    links.push(Link { mw: 0.0, dbm: f64::NEG_INFINITY, distance_m: 0.0, los: true, outcome: RxOutcome::Own });
+                    continue;
+                }
+                let (xj, yj) = self.positions[j];
+                let d = (xj - xi).hypot(yj - yi);
+                let same = self.sc.propagation.model() == crate::config::LosModel::SameStreet
+                    && self.sc.grid.same_street((xi, yi), (xj, yj));
+                let mut rng = link_rng(self.link_key, i, tx_seq, j as u32);
+                let draw = self.sc.propagation.draw(d, same, &mut rng);
+                let dbm = p.req.tx_power_dbm - draw.path_loss_db;
+                links.push(Link {
+                    mw: 10f64.powf(dbm * 0.1),
+                    dbm,
+                    distance_m: d,
+                    los: draw.los,
+                    outcome: RxOutcome::BelowSnr,
+                });
+            }
+            let end = t + airtime;
+            self.air.push(OnAir { id, tx: i, req: p.req, start: t, end, links });
+            self.radios[i as usize].transmitting = Some(id);
+            self.push(end, Event::FrameEnd(id));
+            self.metrics.on_tx_start(i, &p.req.frame, t);
+            self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
+        }
+        let min_rx = self.sc.phy.min_rx_dbm;
+        let noise = self.sc.phy.noise_mw;
+        for j in 0..n {
+            let transmitting_new = batch.binary_search(&(j as NodeId)).is_ok();
+            let r = &mut self.radios[j];
+            if transmitting_new {
+                // Half duplex: whatever it was receiving is lost, and so are the new frames.
+                if let Some((fid, _)) = r.lock.take() {
+                    if let Some(f) = self.air.iter_mut().find(|f| f.id == fid) {
+                        f.links[j].outcome = RxOutcome::HalfDuplex;
+                    }
+                }
+                for f in &mut self.air[first_new..] {
+                    if f.tx as usize != j {
+                        let l = &mut f.links[j];
+                        l.outcome = if l.dbm < min_rx { RxOutcome::BelowSnr } else { RxOutcome::HalfDuplex };
+                    }
+                }
+                continue;
+            }
+            let already_tx = r.transmitting.is_some();
+            // Candidates to lock on: the strongest new frame that clears the SNR threshold.
+            let mut best: Option<(usize, f64)> = None;
+            for (k, f) in self.air[first_new..].iter_mut().enumerate() {
+                let l = &mut f.links[j];
+                if l.dbm < min_rx {
+                    l.outcome = RxOutcome::BelowSnr;
+                } else if already_tx {
+                    l.outcome = RxOutcome::HalfDuplex;
+                } else {
+                    l.outcome = RxOutcome::SinrCollision;
+                    if r.lock.is_none() && best.is_none_or(|(_, b)| l.dbm > b) {
+                        best = Some((k, l.dbm));
+                    }
+                }
+            }
+            if let Some((k, _)) = best {
+                let f = &mut self.air[first_new + k];
+                f.links[j].outcome = RxOutcome::Locked;
+                r.lock = Some((f.id, f64::INFINITY));
+            }
+            // Minimum SINR of the locked frame, with the interference now on air.
+            if let Some((fid, min_sinr)) = r.lock {
+                let mut signal = 0.0;
+                let mut interference = 0.0;
+                for f in &self.air {
+                    if f.id == fid {
+                        signal = f.links[j].mw;
+                    } else {
+                        interference += f.links[j].mw;
+                    }
+                }
+                let sinr = signal / (noise + interference);
+                r.lock = Some((fid, min_sinr.min(sinr)));
+            }
+        }
+        self.update_sensing(t);
+    }
+
+    fn end_frame(&mut self, id: u64, t: SimTime) {
+        let Some(pos) = self.air.iter().position(|f| f.id == id) else { return };
+        let f = self.air.remove(pos);
+        let tx = f.tx as usize;
+        self.radios[tx].transmitting = None;
+        self.out.push((f.tx, Downlink::TxEnded { req_id: f.req.req_id, t }));
+        let th = self.sc.phy.sinr_threshold_lin;
+        for (j, l) in f.links.iter().enumerate() {
+            if j == tx {
+                continue;
+            }
+            let mut outcome = l.outcome;
+            let mut sinr_lin = 0.0;
+            if outcome == RxOutcome::Locked {
+                let r = &mut self.radios[j];
+                match r.lock {
+                    Some((fid, s)) if fid == id => {
+                        r.lock = None;
+                        sinr_lin = s;
+                        outcome = if s >= th { RxOutcome::Decoded } else { RxOutcome::SinrCollision };
+                    }
+                    _ => outcome = RxOutcome::HalfDuplex,
+                }
+            }
+            self.metrics.on_reception(&f.req.frame, f.tx, j as NodeId, l.distance_m, f.start, t, outcome);
+            if outcome == RxOutcome::Decoded {
+                self.out.push((
+                    j as NodeId,
+                    Downlink::Rx(RxInfo {
+                        t,
+                        frame: f.req.frame,
+                        rx_power_dbm: l.dbm,
+                        sinr_db: mw_to_dbm(sinr_lin),
+                        distance_m: l.distance_m,
+                        los: l.los,
+                    }),
+                ));
+            }
+        }
+        let _ = f.end;
+    }
+
+    /// Close the run at `end`: frames still on air are not counted as receptions.
+    pub fn finish(&mut self, end: SimTime) {
+        self.now = self.now.max(end);
+        self.metrics.finish(end);
+    }
+}
+

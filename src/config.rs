@@ -1,0 +1,764 @@
+//! The scenario file: every parameter of the model, with the paper's defaults.
+//!
+//! A TOML file is read into [`Config`] (unknown keys and wrong types are rejected by
+//! serde, with the key's path), then [`Config::validate`] checks every range and names
+//! the field and its allowed range. Defaults are the paper's Table I; where the paper
+//! is silent the default is a decision documented in `README.md` ("Model decisions").
+
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// An error in a scenario: the key (as a dotted path) and what is wrong with it.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("cannot read config {path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// Not TOML, an unknown key, or a value of the wrong type.
+    #[error("config {origin}: key `{key}`: {message}")]
+    Parse {
+        /// The file or "built-in".
+        origin: String,
+        /// The dotted key path serde reached.
+        key: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// A value outside its allowed range or inconsistent with another one.
+    #[error("config key `{key}` = {value}: {allowed}")]
+    Range {
+        /// The dotted key path.
+        key: String,
+        /// The offending value.
+        value: String,
+        /// What is allowed.
+        allowed: String,
+    },
+}
+
+fn range_err(key: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> ConfigError {
+    ConfigError::Range {
+        key: key.to_string(),
+        value: value.to_string(),
+        allowed: allowed.into(),
+    }
+}
+
+/// The whole scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Config {
+    /// Master seed: every random stream of the run is derived from it.
+    pub seed: u64,
+    /// Simulated duration [s].
+    pub duration_s: f64,
+    /// Beacons generated before this time are not evaluated [s].
+    pub warmup_s: f64,
+    /// Area and street grid.
+    pub area: AreaConfig,
+    /// Vehicles, their mobility and radio.
+    pub vehicles: VehicleConfig,
+    /// Roadside units.
+    pub rsus: RsuConfig,
+    /// Switches for each mechanism of the adaptive MAC.
+    pub mechanisms: Mechanisms,
+    /// Physical layer.
+    pub phy: PhyConfig,
+    /// Path loss, LOS state and shadowing.
+    pub propagation: PropagationConfig,
+    /// CSMA/CA and the adaptive MAC.
+    pub mac: MacConfig,
+    /// RSU relaying.
+    pub relay: RelayConfig,
+    /// Vehicle beacon-rate game.
+    pub rate_game: RateGameConfig,
+    /// RSU transmit-power game.
+    pub power_game: PowerGameConfig,
+    /// What is measured and how.
+    pub metrics: MetricsConfig,
+}
+
+/// Circle and Manhattan grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct AreaConfig {
+    /// Radius of the circular area, centred on the origin [m].
+    pub radius_m: f64,
+    /// Spacing of the street grid: streets at x = k·g and y = k·g [m].
+    pub grid_spacing_m: f64,
+}
+
+/// How vehicles move.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MobilityModel {
+    /// Manhattan grid inside the circle, random turns, boundary reflection.
+    Manhattan,
+    /// Fixed explicit positions (`vehicles.positions`), zero velocity.
+    Static,
+    /// Poses from a ROS 2 topic (needs the ros2 transport; not in this build).
+    External,
+}
+
+/// What a vehicle does when the street it chose leaves the circle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BoundaryRule {
+    /// U-turn (the paper's "boundary reflection").
+    Reflect,
+    /// Draw again among the directions that stay inside; U-turn if none does.
+    Redraw,
+}
+
+/// Vehicles.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct VehicleConfig {
+    /// Number of vehicles.
+    pub count: u32,
+    /// Mobility model.
+    pub mobility: MobilityModel,
+    /// Explicit positions for `static` mobility, one `[x_m, y_m]` per vehicle [m].
+    pub positions: Vec<[f64; 2]>,
+    /// Lowest speed [m/s].
+    pub speed_min_mps: f64,
+    /// Highest speed [m/s].
+    pub speed_max_mps: f64,
+    /// Redraw the speed at every intersection instead of once per vehicle.
+    pub redraw_speed_at_intersection: bool,
+    /// Probability of going straight at an intersection.
+    pub p_straight: f64,
+    /// Probability of turning left.
+    pub p_left: f64,
+    /// Probability of turning right.
+    pub p_right: f64,
+    /// Boundary rule.
+    pub boundary: BoundaryRule,
+    /// Vehicle transmit power, constant [dBm].
+    pub tx_power_dbm: f64,
+}
+
+/// Roadside units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RsuConfig {
+    /// Number of RSUs (placed at the intersections nearest (±R/2, ±R/2) when 4 and no
+    /// explicit positions are given).
+    pub count: u32,
+    /// Explicit positions, one `[x_m, y_m]` per RSU [m]; empty means the default placement.
+    pub positions: Vec<[f64; 2]>,
+    /// Contention window of RSU relays [slots].
+    pub cw: u32,
+}
+
+/// Switches for each mechanism; all on is the paper's adaptive MAC.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Mechanisms {
+    /// Density-aware CW (off: CW = `mac.cw_min_base`).
+    pub adaptive_cw: bool,
+    /// Implicit ACK and retransmission (off: each beacon is sent once).
+    pub retransmissions: bool,
+    /// RSUs relay vehicle beacons.
+    pub rsu_relaying: bool,
+    /// Beacon-rate game (off: fixed `rate_game.initial_rate_hz`).
+    pub rate_game: bool,
+    /// RSU power game (off: fixed `power_game.default_power_dbm`).
+    pub power_game: bool,
+}
+
+/// Physical layer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PhyConfig {
+    /// Beacon size [bytes].
+    pub beacon_bytes: u32,
+    /// Data rate [bit/s].
+    pub data_rate_bps: f64,
+    /// PHY header overhead [µs].
+    pub phy_overhead_us: f64,
+    /// Noise bandwidth [Hz].
+    pub bandwidth_hz: f64,
+    /// Thermal noise density [dBm/Hz].
+    pub noise_density_dbm_hz: f64,
+    /// Receiver noise figure [dB].
+    pub noise_figure_db: f64,
+    /// SNR threshold [dB].
+    pub snr_threshold_db: f64,
+    /// SINR threshold [dB] (the paper's comparison runs use 3.8).
+    pub sinr_threshold_db: f64,
+    /// Carrier-sense (CCA) threshold on summed received power [dBm].
+    pub cca_threshold_dbm: f64,
+}
+
+/// How the LOS state of a link is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LosModel {
+    /// 3GPP TR 37.885 urban V2V: P_LOS(d) = min(1, a·exp(−b·d)).
+    Tr37885,
+    /// Every link LOS.
+    AlwaysLos,
+    /// Every link NLOS.
+    AlwaysNlos,
+    /// LOS iff both ends are on the same street line.
+    SameStreet,
+}
+
+/// Log-distance path loss with LOS/NLOS states.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PropagationConfig {
+    /// Path loss at the reference distance [dB].
+    pub pl_d0_db: f64,
+    /// Reference distance; shorter distances are clamped to it [m].
+    pub d0_m: f64,
+    /// LOS path-loss exponent.
+    pub los_exponent: f64,
+    /// LOS shadowing standard deviation [dB] (0 = deterministic).
+    pub los_sigma_db: f64,
+    /// NLOS path-loss exponent.
+    pub nlos_exponent: f64,
+    /// NLOS shadowing standard deviation [dB] (0 = deterministic).
+    pub nlos_sigma_db: f64,
+    /// LOS model.
+    pub los_model: LosModel,
+    /// `a` of the TR 37.885 curve.
+    pub tr37885_a: f64,
+    /// `b` of the TR 37.885 curve [1/m].
+    pub tr37885_b_per_m: f64,
+}
+
+/// CSMA/CA parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MacConfig {
+    /// Slot time [µs].
+    pub slot_us: f64,
+    /// Arbitration inter-frame space: SIFS 32 µs + AIFSN 2 × slot [µs].
+    pub aifs_us: f64,
+    /// Base minimum contention window [slots].
+    pub cw_min_base: u32,
+    /// Maximum contention window [slots].
+    pub cw_max: u32,
+    /// Retransmissions of a beacon without implicit ACK.
+    pub max_retransmissions: u32,
+    /// Density divisor k_N1 of the CW rule.
+    pub k_n1: f64,
+    /// CW step k_N2 of the CW rule [slots].
+    pub k_n2: u32,
+    /// Window of the density estimate N_est [s].
+    pub n_est_window_s: f64,
+    /// Time after the end of a transmission to wait for an implicit ACK [ms].
+    pub implicit_ack_timeout_ms: f64,
+    /// Allow access without backoff after AIFS idle (802.11); default: always draw.
+    pub immediate_access: bool,
+}
+
+/// RSU relaying.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RelayConfig {
+    /// Capacity of the forwarding queue (oldest dropped first) [frames].
+    pub queue_capacity: u32,
+    /// A queued relay older than this is dropped [ms].
+    pub max_age_ms: f64,
+    /// Cancel a queued relay when another RSU is overheard relaying the same beacon.
+    pub suppress_duplicates: bool,
+}
+
+/// The beacon-rate game (paper Algorithm 1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RateGameConfig {
+    /// Candidate rates [Hz].
+    pub rates_hz: Vec<f64>,
+    /// Starting rate, and the fixed rate when the game is off [Hz].
+    pub initial_rate_hz: f64,
+    /// Freshness weight w_f.
+    pub w_f: f64,
+    /// Congestion weight w_c.
+    pub w_c: f64,
+    /// Reference density N_scale [nodes].
+    pub n_scale: f64,
+    /// Exponent of the density factor.
+    pub exponent: f64,
+    /// Update interval [s].
+    pub update_interval_s: f64,
+}
+
+/// The RSU power game.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PowerGameConfig {
+    /// Candidate powers [dBm].
+    pub levels_dbm: Vec<f64>,
+    /// Initial RSU power [dBm].
+    pub initial_power_dbm: f64,
+    /// Reference power P_def, and the fixed power when the game is off [dBm].
+    pub default_power_dbm: f64,
+    /// Queue weight w_q.
+    pub w_q: f64,
+    /// Power cost weight w_p.
+    pub w_p: f64,
+    /// Update interval [s].
+    pub update_interval_s: f64,
+}
+
+/// Metrics.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MetricsConfig {
+    /// A pair (beacon, receiver) counts as delivered if decoded within this time [s].
+    pub deadline_s: f64,
+    /// Intended receivers are vehicles within this distance of the sender; 0 = unlimited [m].
+    pub awareness_range_m: f64,
+    /// Channel busy ratio window [ms].
+    pub cbr_window_ms: f64,
+    /// PRR distance bin [m].
+    pub prr_bin_m: f64,
+    /// Interval of the per-node state reports (time series) [ms].
+    pub state_interval_ms: f64,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            seed: 1,
+            duration_s: 60.0,
+            warmup_s: 0.0,
+            area: AreaConfig::default(),
+            vehicles: VehicleConfig::default(),
+            rsus: RsuConfig::default(),
+            mechanisms: Mechanisms::default(),
+            phy: PhyConfig::default(),
+            propagation: PropagationConfig::default(),
+            mac: MacConfig::default(),
+            relay: RelayConfig::default(),
+            rate_game: RateGameConfig::default(),
+            power_game: PowerGameConfig::default(),
+            metrics: MetricsConfig::default(),
+        }
+    }
+}
+
+impl Default for AreaConfig {
+    fn default() -> Self {
+        AreaConfig { radius_m: 250.0, grid_spacing_m: 60.0 }
+    }
+}
+
+impl Default for VehicleConfig {
+    fn default() -> Self {
+        VehicleConfig {
+            count: 80,
+            mobility: MobilityModel::Manhattan,
+            positions: Vec::new(),
+            speed_min_mps: 5.0,
+            speed_max_mps: 25.0,
+            redraw_speed_at_intersection: false,
+            p_straight: 0.70,
+            p_left: 0.15,
+            p_right: 0.15,
+            boundary: BoundaryRule::Reflect,
+            tx_power_dbm: 20.0,
+        }
+    }
+}
+
+impl Default for RsuConfig {
+    fn default() -> Self {
+        RsuConfig { count: 4, positions: Vec::new(), cw: 15 }
+    }
+}
+
+impl Default for Mechanisms {
+    fn default() -> Self {
+        Mechanisms {
+            adaptive_cw: true,
+            retransmissions: true,
+            rsu_relaying: true,
+            rate_game: true,
+            power_game: true,
+        }
+    }
+}
+
+impl Mechanisms {
+    /// Every mechanism off: plain 802.11p broadcast.
+    pub const NONE: Mechanisms = Mechanisms {
+        adaptive_cw: false,
+        retransmissions: false,
+        rsu_relaying: false,
+        rate_game: false,
+        power_game: false,
+    };
+}
+
+impl Default for PhyConfig {
+    fn default() -> Self {
+        PhyConfig {
+            beacon_bytes: 300,
+            data_rate_bps: 6e6,
+            phy_overhead_us: 20.0,
+            bandwidth_hz: 1.08e6,
+            noise_density_dbm_hz: -174.0,
+            noise_figure_db: 5.0,
+            snr_threshold_db: 3.3,
+            sinr_threshold_db: 5.0,
+            cca_threshold_dbm: -85.0,
+        }
+    }
+}
+
+impl Default for PropagationConfig {
+    fn default() -> Self {
+        PropagationConfig {
+            pl_d0_db: 47.85,
+            d0_m: 1.0,
+            los_exponent: 1.9,
+            los_sigma_db: 2.0,
+            nlos_exponent: 2.5,
+            nlos_sigma_db: 4.0,
+            los_model: LosModel::Tr37885,
+            tr37885_a: 1.05,
+            tr37885_b_per_m: 0.0114,
+        }
+    }
+}
+
+impl Default for MacConfig {
+    fn default() -> Self {
+        MacConfig {
+            slot_us: 10.0,
+            aifs_us: 52.0,
+            cw_min_base: 15,
+            cw_max: 1023,
+            max_retransmissions: 3,
+            k_n1: 2.5,
+            k_n2: 3,
+            n_est_window_s: 1.0,
+            implicit_ack_timeout_ms: 50.0,
+            immediate_access: false,
+        }
+    }
+}
+
+impl Default for RelayConfig {
+    fn default() -> Self {
+        RelayConfig { queue_capacity: 100, max_age_ms: 500.0, suppress_duplicates: true }
+    }
+}
+
+impl Default for RateGameConfig {
+    fn default() -> Self {
+        RateGameConfig {
+            rates_hz: vec![2.0, 5.0, 10.0],
+            initial_rate_hz: 10.0,
+            w_f: 1.0,
+            w_c: 0.2,
+            n_scale: 15.0,
+            exponent: 1.5,
+            update_interval_s: 1.0,
+        }
+    }
+}
+
+impl Default for PowerGameConfig {
+    fn default() -> Self {
+        PowerGameConfig {
+            levels_dbm: vec![18.0, 21.0, 23.0, 25.0, 27.0],
+            initial_power_dbm: 23.0,
+            default_power_dbm: 23.0,
+            w_q: 1.0,
+            w_p: 0.5,
+            update_interval_s: 0.5,
+        }
+    }
+}
+
+impl Default for MetricsConfig {
+    fn default() -> Self {
+        MetricsConfig {
+            deadline_s: 1.0,
+            awareness_range_m: 0.0,
+            cbr_window_ms: 100.0,
+            prr_bin_m: 10.0,
+            state_interval_ms: 100.0,
+        }
+    }
+}
+
+/// The shipped presets, by name.
+pub const PRESETS: &[(&str, &str)] = &[
+    ("paper-250m", include_str!("../config/paper-250m.toml")),
+    ("paper-500m", include_str!("../config/paper-500m.toml")),
+    ("paper-1000m", include_str!("../config/paper-1000m.toml")),
+    ("baseline", include_str!("../config/baseline.toml")),
+];
+
+impl Config {
+    /// Parse TOML text; `origin` names the source in errors.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Config, ConfigError> {
+        let de = toml::Deserializer::new(text);
+        serde_path_to_error::deserialize(de).map_err(|e| {
+            let key = e.path().to_string();
+            let inner = e.into_inner();
+            ConfigError::Parse {
+                origin: origin.to_string(),
+                key,
+                message: inner.message().trim().to_string(),
+            }
+        })
+    }
+
+    /// Read and parse a TOML file (not yet validated).
+    pub fn from_file(path: &Path) -> Result<Config, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        Config::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// A shipped preset by name (`paper-250m`, `paper-500m`, `paper-1000m`, `baseline`).
+    pub fn preset(name: &str) -> Option<Config> {
+        PRESETS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(n, text)| Config::from_toml_str(text, n).expect("shipped presets parse"))
+    }
+
+    /// Check every value against its allowed range; the first error names the key.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        fn pos(key: &str, v: f64) -> Result<(), ConfigError> {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(range_err(key, v, "must be a finite number > 0"))
+            }
+        }
+        fn within(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+            if v.is_finite() && v >= lo && v <= hi {
+                Ok(())
+            } else {
+                Err(range_err(key, v, format!("allowed range is [{lo}, {hi}]")))
+            }
+        }
+        fn within_u(key: &str, v: u32, lo: u32, hi: u32) -> Result<(), ConfigError> {
+            if v >= lo && v <= hi {
+                Ok(())
+            } else {
+                Err(range_err(key, v, format!("allowed range is [{lo}, {hi}]")))
+            }
+        }
+        within("duration_s", self.duration_s, 0.001, 1e6)?;
+        within("warmup_s", self.warmup_s, 0.0, self.duration_s)?;
+
+        let a = &self.area;
+        within("area.radius_m", a.radius_m, 1.0, 100_000.0)?;
+        within("area.grid_spacing_m", a.grid_spacing_m, 1.0, 10_000.0)?;
+        if a.grid_spacing_m > a.radius_m {
+            return Err(range_err(
+                "area.grid_spacing_m",
+                a.grid_spacing_m,
+                format!("must not exceed area.radius_m = {}", a.radius_m),
+            ));
+        }
+
+        let v = &self.vehicles;
+        within_u("vehicles.count", v.count, 0, 100_000)?;
+        within("vehicles.speed_min_mps", v.speed_min_mps, 0.01, 100.0)?;
+        within("vehicles.speed_max_mps", v.speed_max_mps, v.speed_min_mps, 100.0)?;
+        for (k, p) in [("p_straight", v.p_straight), ("p_left", v.p_left), ("p_right", v.p_right)] {
+            within(&format!("vehicles.{k}"), p, 0.0, 1.0)?;
+        }
+        let psum = v.p_straight + v.p_left + v.p_right;
+        if (psum - 1.0).abs() > 1e-9 {
+            return Err(range_err(
+                "vehicles.p_straight + p_left + p_right",
+                psum,
+                "the three turn probabilities must sum to 1",
+            ));
+        }
+        within("vehicles.tx_power_dbm", v.tx_power_dbm, -30.0, 40.0)?;
+        match v.mobility {
+            MobilityModel::Static => {
+                if v.positions.len() != v.count as usize {
+                    return Err(range_err(
+                        "vehicles.positions",
+                        format!("{} entries", v.positions.len()),
+                        format!("static mobility needs exactly vehicles.count = {} positions", v.count),
+                    ));
+                }
+                check_positions("vehicles.positions", &v.positions, a.radius_m)?;
+            }
+            MobilityModel::Manhattan => {
+                if !v.positions.is_empty() {
+                    return Err(range_err(
+                        "vehicles.positions",
+                        format!("{} entries", v.positions.len()),
+                        "positions are only allowed with vehicles.mobility = \"static\"",
+                    ));
+                }
+            }
+            MobilityModel::External => {
+                return Err(range_err(
+                    "vehicles.mobility",
+                    "\"external\"",
+                    "external poses need the ros2 transport, which this build does not have yet; use \"manhattan\" or \"static\"",
+                ))
+            }
+        }
+
+        let r = &self.rsus;
+        within_u("rsus.count", r.count, 0, 10_000)?;
+        if !r.positions.is_empty() {
+            if r.positions.len() != r.count as usize {
+                return Err(range_err(
+                    "rsus.positions",
+                    format!("{} entries", r.positions.len()),
+                    format!("needs exactly rsus.count = {} positions, or none", r.count),
+                ));
+            }
+            check_positions("rsus.positions", &r.positions, a.radius_m)?;
+        } else if r.count != 4 && r.count != 0 {
+            return Err(range_err(
+                "rsus.positions",
+                "none",
+                format!("the default placement is for 4 RSUs; give {} explicit positions", r.count),
+            ));
+        }
+        within_u("rsus.cw", r.cw, 0, self.mac.cw_max)?;
+
+        let p = &self.phy;
+        within_u("phy.beacon_bytes", p.beacon_bytes, 1, 65_535)?;
+        within("phy.data_rate_bps", p.data_rate_bps, 1e3, 1e10)?;
+        within("phy.phy_overhead_us", p.phy_overhead_us, 0.0, 10_000.0)?;
+        within("phy.bandwidth_hz", p.bandwidth_hz, 1e3, 1e10)?;
+        within("phy.noise_density_dbm_hz", p.noise_density_dbm_hz, -220.0, -100.0)?;
+        within("phy.noise_figure_db", p.noise_figure_db, 0.0, 30.0)?;
+        within("phy.snr_threshold_db", p.snr_threshold_db, -20.0, 60.0)?;
+        within("phy.sinr_threshold_db", p.sinr_threshold_db, -20.0, 60.0)?;
+        within("phy.cca_threshold_dbm", p.cca_threshold_dbm, -150.0, 0.0)?;
+
+        let g = &self.propagation;
+        within("propagation.pl_d0_db", g.pl_d0_db, 0.0, 200.0)?;
+        within("propagation.d0_m", g.d0_m, 0.001, 1000.0)?;
+        within("propagation.los_exponent", g.los_exponent, 1.0, 8.0)?;
+        within("propagation.nlos_exponent", g.nlos_exponent, 1.0, 8.0)?;
+        within("propagation.los_sigma_db", g.los_sigma_db, 0.0, 30.0)?;
+        within("propagation.nlos_sigma_db", g.nlos_sigma_db, 0.0, 30.0)?;
+        within("propagation.tr37885_a", g.tr37885_a, 0.0, 10.0)?;
+        within("propagation.tr37885_b_per_m", g.tr37885_b_per_m, 0.0, 1.0)?;
+
+        let m = &self.mac;
+        within("mac.slot_us", m.slot_us, 1.0, 1000.0)?;
+        within("mac.aifs_us", m.aifs_us, 0.0, 10_000.0)?;
+        within_u("mac.cw_max", m.cw_max, 1, 65_535)?;
+        within_u("mac.cw_min_base", m.cw_min_base, 0, m.cw_max)?;
+        within_u("mac.max_retransmissions", m.max_retransmissions, 0, 16)?;
+        within("mac.k_n1", m.k_n1, 1e-6, 1e6)?;
+        within_u("mac.k_n2", m.k_n2, 0, 65_535)?;
+        within("mac.n_est_window_s", m.n_est_window_s, 0.001, 3600.0)?;
+        within("mac.implicit_ack_timeout_ms", m.implicit_ack_timeout_ms, 0.01, 60_000.0)?;
+
+        let rl = &self.relay;
+        within_u("relay.queue_capacity", rl.queue_capacity, 1, 1_000_000)?;
+        within("relay.max_age_ms", rl.max_age_ms, 0.01, 3_600_000.0)?;
+
+        let rg = &self.rate_game;
+        if rg.rates_hz.is_empty() {
+            return Err(range_err("rate_game.rates_hz", "[]", "needs at least one rate"));
+        }
+        for (i, &hz) in rg.rates_hz.iter().enumerate() {
+            within(&format!("rate_game.rates_hz[{i}]"), hz, 0.01, 1000.0)?;
+        }
+        within("rate_game.initial_rate_hz", rg.initial_rate_hz, 0.01, 1000.0)?;
+        within("rate_game.w_f", rg.w_f, -1e6, 1e6)?;
+        within("rate_game.w_c", rg.w_c, -1e6, 1e6)?;
+        pos("rate_game.n_scale", rg.n_scale)?;
+        within("rate_game.exponent", rg.exponent, 0.0, 10.0)?;
+        within("rate_game.update_interval_s", rg.update_interval_s, 0.001, 3600.0)?;
+
+        let pg = &self.power_game;
+        if pg.levels_dbm.is_empty() {
+            return Err(range_err("power_game.levels_dbm", "[]", "needs at least one level"));
+        }
+        for (i, &dbm) in pg.levels_dbm.iter().enumerate() {
+            within(&format!("power_game.levels_dbm[{i}]"), dbm, -30.0, 40.0)?;
+        }
+        within("power_game.initial_power_dbm", pg.initial_power_dbm, -30.0, 40.0)?;
+        within("power_game.default_power_dbm", pg.default_power_dbm, -30.0, 40.0)?;
+        within("power_game.w_q", pg.w_q, -1e6, 1e6)?;
+        within("power_game.w_p", pg.w_p, -1e6, 1e6)?;
+        within("power_game.update_interval_s", pg.update_interval_s, 0.001, 3600.0)?;
+
+        let mt = &self.metrics;
+        within("metrics.deadline_s", mt.deadline_s, 0.001, 3600.0)?;
+        within("metrics.awareness_range_m", mt.awareness_range_m, 0.0, 1e6)?;
+        within("metrics.cbr_window_ms", mt.cbr_window_ms, 1.0, 60_000.0)?;
+        within("metrics.prr_bin_m", mt.prr_bin_m, 0.1, 10_000.0)?;
+        within("metrics.state_interval_ms", mt.state_interval_ms, 1.0, 3_600_000.0)?;
+        Ok(())
+    }
+}
+
+fn check_positions(key: &str, ps: &[[f64; 2]], radius_m: f64) -> Result<(), ConfigError> {
+    for (i, p) in ps.iter().enumerate() {
+        let r = (p[0] * p[0] + p[1] * p[1]).sqrt();
+        if !p[0].is_finite() || !p[1].is_finite() || r > radius_m + 1e-9 {
+            return Err(range_err(
+                &format!("{key}[{i}]"),
+                format!("[{}, {}]", p[0], p[1]),
+                format!("must lie inside the circle of area.radius_m = {radius_m}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_presets_parse() {
+        Config::default().validate().unwrap();
+        for (name, _) in PRESETS {
+            Config::preset(name).unwrap().validate().unwrap();
+        }
+        assert_eq!(Config::preset("paper-250m").unwrap(), Config::default());
+        let b = Config::preset("baseline").unwrap();
+        assert_eq!(b.mechanisms, Mechanisms::NONE);
+        assert_eq!(b.mac.cw_min_base, 15);
+        assert_eq!(b.rate_game.initial_rate_hz, 10.0);
+    }
+
+    #[test]
+    fn unknown_key_is_named() {
+        let e = Config::from_toml_str("[mac]\nslot_uss = 3\n", "t").unwrap_err().to_string();
+        assert!(e.contains("slot_uss"), "{e}");
+    }
+
+    #[test]
+    fn wrong_type_names_key() {
+        let e = Config::from_toml_str("[area]\nradius_m = \"big\"\n", "t").unwrap_err().to_string();
+        assert!(e.contains("area.radius_m"), "{e}");
+    }
+
+    #[test]
+    fn out_of_range_names_key_and_range() {
+        let c = Config::from_toml_str("[vehicles]\np_straight = 1.5\n", "t").unwrap();
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("vehicles.p_straight") && e.contains("[0, 1]"), "{e}");
+        let c = Config::from_toml_str("[mac]\ncw_min_base = 2000\n", "t").unwrap();
+        let e = c.validate().unwrap_err().to_string();
+        assert!(e.contains("mac.cw_min_base") && e.contains("1023"), "{e}");
+    }
+}

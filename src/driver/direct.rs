@@ -1,0 +1,153 @@
+//! The direct transport: every node machine called in one thread over the channel
+//! engine's event queue, following the protocol's step semantics exactly.
+
+use super::{RunResult, Transport};
+use crate::channel::ChannelEngine;
+use crate::node::Node;
+use crate::protocol::{NodeId, NodeMachine};
+use crate::scenario::Scenario;
+use crate::time::SimTime;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// A network of node machines and the channel, stepped in one thread.
+pub struct DirectNetwork {
+    /// The channel engine.
+    pub channel: ChannelEngine,
+    /// The nodes, by id.
+    pub nodes: Vec<Node>,
+    wake: Vec<Option<SimTime>>,
+    heap: BinaryHeap<Reverse<(SimTime, NodeId)>>,
+    touched: Vec<bool>,
+    touched_list: Vec<NodeId>,
+}
+
+impl DirectNetwork {
+    /// Build every node of the scenario and start them at time zero.
+    pub fn new(sc: Arc<Scenario>) -> DirectNetwork {
+        let channel = ChannelEngine::new(sc.clone());
+        let nodes: Vec<Node> = (0..sc.nodes()).map(|id| Node::new(id, &sc)).collect();
+        let n = nodes.len();
+        let mut net = DirectNetwork {
+            channel,
+            nodes,
+            wake: vec![None; n],
+            heap: BinaryHeap::new(),
+            touched: vec![false; n],
+            touched_list: Vec::new(),
+        };
+        for id in 0..n as NodeId {
+            net.nodes[id as usize].start(SimTime::ZERO);
+            net.flush(id);
+        }
+        net
+    }
+
+    fn flush(&mut self, id: NodeId) {
+        let node = &mut self.nodes[id as usize];
+        while let Some(u) = node.poll_uplink() {
+            // Our own machines only send valid uplinks; a refusal is counted by the engine.
+            let _ = self.channel.handle_uplink(id, u);
+        }
+        let next = node.ready().next_event;
+        if next != self.wake[id as usize] {
+            self.wake[id as usize] = next;
+            if let Some(t) = next {
+                self.heap.push(Reverse((t, id)));
+            }
+        }
+    }
+
+    fn next_node_time(&mut self) -> Option<SimTime> {
+        while let Some(&Reverse((t, id))) = self.heap.peek() {
+            if self.wake[id as usize] == Some(t) {
+                return Some(t);
+            }
+            self.heap.pop();
+        }
+        None
+    }
+
+    /// The next instant at which anything happens.
+    pub fn next_time(&mut self) -> Option<SimTime> {
+        match (self.channel.next_event_time(), self.next_node_time()) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// Run one instant `t` (the value of [`DirectNetwork::next_time`]).
+    pub fn step(&mut self, t: SimTime) {
+        let downs = self.channel.advance(t);
+        for (id, d) in &downs {
+            self.nodes[*id as usize].handle_downlink(d);
+            self.touch(*id);
+        }
+        while let Some(&Reverse((nt, id))) = self.heap.peek() {
+            if nt > t {
+                break;
+            }
+            self.heap.pop();
+            if self.wake[id as usize] == Some(nt) {
+                self.touch(id);
+            }
+        }
+        let mut list = std::mem::take(&mut self.touched_list);
+        list.sort_unstable();
+        for &id in &list {
+            self.touched[id as usize] = false;
+            self.nodes[id as usize].handle_step(t);
+            self.flush(id);
+        }
+        list.clear();
+        self.touched_list = list;
+    }
+
+    fn touch(&mut self, id: NodeId) {
+        if !self.touched[id as usize] {
+            self.touched[id as usize] = true;
+            self.touched_list.push(id);
+        }
+    }
+
+    /// Run until the scenario's end; `progress` is called with the simulated time
+    /// about once per simulated second, and may return false to stop early.
+    pub fn run_until_end(&mut self, mut progress: impl FnMut(SimTime) -> bool) -> (SimTime, bool) {
+        let end = self.channel.scenario().end;
+        let mut next_report = SimTime::ZERO;
+        while let Some(t) = self.next_time() {
+            if t >= end {
+                break;
+            }
+            if t >= next_report {
+                if !progress(t) {
+                    self.channel.finish(t);
+                    return (t, true);
+                }
+                next_report = t + crate::time::SimDuration::from_millis(1000);
+            }
+            self.step(t);
+        }
+        self.channel.finish(end);
+        (end, false)
+    }
+}
+
+/// Run a scenario on the direct transport.
+pub fn run(sc: Arc<Scenario>, progress: impl FnMut(SimTime) -> bool) -> RunResult {
+    let started = Instant::now();
+    let mut net = DirectNetwork::new(sc.clone());
+    let (reached, partial) = net.run_until_end(progress);
+    let wall_time_s = started.elapsed().as_secs_f64();
+    RunResult {
+        scenario: sc,
+        metrics: net.channel.metrics,
+        stats: net.channel.stats,
+        transport: Transport::Direct,
+        wall_time_s,
+        simulated_s: reached.as_secs_f64(),
+        partial,
+    }
+}

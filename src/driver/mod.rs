@@ -1,0 +1,46 @@
+//! Drivers: what runs the sans-IO machines. Only drivers touch clocks, threads and I/O.
+
+pub mod direct;
+
+use crate::channel::EngineStats;
+use crate::metrics::Metrics;
+use crate::scenario::Scenario;
+use std::sync::Arc;
+
+/// Which transport carried the protocol.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Transport {
+    /// Node machines called in one thread over the channel's event queue.
+    Direct,
+    /// Every node a ROS 2 node on DDS.
+    Ros2,
+}
+
+impl Transport {
+    /// The name used on the command line and in `summary.json`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Transport::Direct => "direct",
+            Transport::Ros2 => "ros2",
+        }
+    }
+}
+
+/// What a run produced.
+#[derive(Debug)]
+pub struct RunResult {
+    /// The scenario.
+    pub scenario: Arc<Scenario>,
+    /// Ground-truth metrics.
+    pub metrics: Metrics,
+    /// Channel engine counters.
+    pub stats: EngineStats,
+    /// The transport.
+    pub transport: Transport,
+    /// Wall-clock time of the run [s].
+    pub wall_time_s: f64,
+    /// Simulated time actually reached [s] (less than the duration if interrupted).
+    pub simulated_s: f64,
+    /// The run stopped before its end.
+    pub partial: bool,
+}

@@ -1,0 +1,29 @@
+//! v2x-emu: a V2X network emulator for the adaptive CSMA/CA beacon MAC of
+//! "Enhanced V2X Communication Using Game-Theory Based Adaptive MAC Protocols".
+//!
+//! Layers, from the bottom:
+//!
+//! * the sans-IO core, free of async runtimes, DDS, wall clocks and OS randomness:
+//!   [`time`], [`rng`], [`phy`], [`propagation`], [`mobility`], [`mac`], [`games`],
+//!   [`node`] (vehicle and RSU machines), [`channel`] (the air), [`metrics`];
+//! * the [`protocol`] between nodes and the channel, the same on every transport;
+//! * [`config`] and [`scenario`]: TOML in, validated parameters out;
+//! * [`driver`]s that run the machines (direct now; ROS 2 next), and [`output`].
+
+#![warn(missing_docs)]
+
+pub mod channel;
+pub mod config;
+pub mod driver;
+pub mod games;
+pub mod mac;
+pub mod metrics;
+pub mod mobility;
+pub mod node;
+pub mod output;
+pub mod phy;
+pub mod propagation;
+pub mod protocol;
+pub mod rng;
+pub mod scenario;
+pub mod time;

@@ -1,0 +1,224 @@
+//! The `v2x-emu` command line.
+
+use anyhow::{bail, Context, Result};
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+use v2x_emu::config::Config;
+use v2x_emu::driver::direct;
+use v2x_emu::output::{write_outputs, Summary};
+use v2x_emu::scenario::Scenario;
+
+#[derive(Parser)]
+#[command(name = "v2x-emu", version, about = "V2X network emulator: adaptive CSMA/CA beacon MAC with games, over a shared 5.9 GHz channel")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Run one emulation and write summary.json and CSVs.
+    Run(RunArgs),
+    /// Measure the real-time factor (simulated s per wall s) on the standard cases.
+    Bench(BenchArgs),
+    /// Print a complete scenario file (every key, with its value) or check one.
+    Config(ConfigArgs),
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum TransportArg {
+    Direct,
+    Ros2,
+}
+
+#[derive(Args)]
+struct ScenarioArgs {
+    /// Scenario file (TOML); without it, the built-in default (Table I, 250 m, 80 vehicles).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// A shipped preset instead of a file: paper-250m, paper-500m, paper-1000m, baseline.
+    #[arg(long, conflicts_with = "config")]
+    preset: Option<String>,
+    /// Override vehicles.count.
+    #[arg(long)]
+    vehicles: Option<u32>,
+    /// Override area.radius_m [m].
+    #[arg(long)]
+    radius: Option<f64>,
+    /// Override duration_s [s].
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Override the master seed.
+    #[arg(long)]
+    seed: Option<u64>,
+}
+
+impl ScenarioArgs {
+    fn load(&self) -> Result<Config> {
+        let mut c = match (&self.config, &self.preset) {
+            (Some(p), _) => Config::from_file(p)?,
+            (None, Some(name)) => Config::preset(name).with_context(|| {
+                let names: Vec<&str> = v2x_emu::config::PRESETS.iter().map(|(n, _)| *n).collect();
+                format!("unknown preset `{name}`; known presets: {}", names.join(", "))
+            })?,
+            (None, None) => Config::default(),
+        };
+        if let Some(v) = self.vehicles {
+            c.vehicles.count = v;
+        }
+        if let Some(r) = self.radius {
+            c.area.radius_m = r;
+        }
+        if let Some(d) = self.duration {
+            c.duration_s = d;
+        }
+        if let Some(s) = self.seed {
+            c.seed = s;
+        }
+        Ok(c)
+    }
+}
+
+#[derive(Args)]
+struct RunArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Transport carrying the node/channel protocol.
+    #[arg(long, value_enum, default_value = "direct")]
+    transport: TransportArg,
+    /// Pacing: max, realtime, or a factor of real time (ros2 transport).
+    #[arg(long, default_value = "max")]
+    pace: String,
+    /// Output directory for summary.json and the CSVs.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// No progress bar and no human summary.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// Repetitions per case (the best is reported).
+    #[arg(long, default_value_t = 3)]
+    repeat: u32,
+    /// Simulated duration per case [s].
+    #[arg(long, default_value_t = 60.0)]
+    duration: f64,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+#[derive(Args)]
+struct ConfigArgs {
+    /// Print this preset instead of the built-in default.
+    #[arg(long)]
+    preset: Option<String>,
+    /// Check a scenario file and report the first error.
+    #[arg(long)]
+    check: Option<PathBuf>,
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let r = match cli.cmd {
+        Cmd::Run(a) => cmd_run(a),
+        Cmd::Bench(a) => cmd_bench(a),
+        Cmd::Config(a) => cmd_config(a),
+    };
+    if let Err(e) = r {
+        eprintln!("error: {e:#}");
+        std::process::exit(2);
+    }
+}
+
+fn cmd_run(a: RunArgs) -> Result<()> {
+    let config = a.scenario.load()?;
+    let sc = Arc::new(Scenario::new(&config)?);
+    if a.transport == TransportArg::Ros2 {
+        bail!("--transport ros2 is not in this build yet; use --transport direct");
+    }
+    if a.pace != "max" {
+        bail!("--pace {}: the direct transport runs as fast as it can; pacing (realtime or a factor) needs --transport ros2", a.pace);
+    }
+    let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
+        let b = indicatif::ProgressBar::new((config.duration_s * 1000.0) as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} ms simulated  [{elapsed_precise}, eta {eta}]")
+                .expect("valid template"),
+        );
+        b
+    });
+    let result = direct::run(sc, |t| {
+        if let Some(b) = &bar {
+            b.set_position((t.as_secs_f64() * 1000.0) as u64);
+        }
+        true
+    });
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let summary = match &a.out {
+        Some(dir) => write_outputs(dir, &result)?,
+        None => Summary::of(&result),
+    };
+    if !a.quiet {
+        println!("{}", summary.human());
+        if let Some(dir) = &a.out {
+            println!("  outputs in {}", dir.display());
+        }
+    }
+    Ok(())
+}
+
+fn cmd_bench(a: BenchArgs) -> Result<()> {
+    let cases = [(20u32, 250.0), (40, 250.0), (80, 250.0), (80, 1000.0)];
+    println!("direct transport, single thread, {} s simulated per case, best of {}", a.duration, a.repeat);
+    println!("{:>8} {:>8} {:>10} {:>12} {:>14} {:>14}", "vehicles", "radius_m", "wall_s", "RTF", "frames", "links/s");
+    for (v, r) in cases {
+        let mut c = Config::default();
+        c.vehicles.count = v;
+        c.area.radius_m = r;
+        c.duration_s = a.duration;
+        c.seed = a.seed;
+        let sc = Arc::new(Scenario::new(&c)?);
+        let mut best = f64::INFINITY;
+        let mut frames = 0;
+        for _ in 0..a.repeat.max(1) {
+            let t0 = Instant::now();
+            let res = direct::run(sc.clone(), |_| true);
+            best = best.min(t0.elapsed().as_secs_f64());
+            frames = res.metrics.frames.transmitted;
+        }
+        let links = frames as f64 * (sc.nodes() as f64 - 1.0);
+        println!(
+            "{:>8} {:>8} {:>10.3} {:>12.1} {:>14} {:>14.3e}",
+            v,
+            r,
+            best,
+            a.duration / best,
+            frames,
+            links / best
+        );
+    }
+    Ok(())
+}
+
+fn cmd_config(a: ConfigArgs) -> Result<()> {
+    if let Some(path) = a.check {
+        let c = Config::from_file(&path)?;
+        Scenario::new(&c)?;
+        println!("{}: ok", path.display());
+        return Ok(());
+    }
+    let c = match a.preset {
+        Some(name) => Config::preset(&name).with_context(|| format!("unknown preset `{name}`"))?,
+        None => Config::default(),
+    };
+    print!("{}", toml::to_string_pretty(&c)?);
+    Ok(())
+}

@@ -1,0 +1,594 @@
+//! Vehicle and RSU state machines: the upper MAC, relaying and both games.
+//!
+//! Pure and deterministic: inputs are [`Downlink`]s and the current [`SimTime`],
+//! outputs are [`Uplink`]s; each machine reports when it next needs to run.
+
+use crate::games::{FixedRate, PaperRateGame, RatePolicy};
+use crate::mac::{doubled_cw, DensityEstimator};
+use crate::mobility::{Kinematics, Manhattan};
+use crate::protocol::{
+    Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Ready, TxRequest, Uplink,
+};
+use crate::rng::{node_rng, Stream};
+use crate::scenario::Scenario;
+use crate::time::{SimDuration, SimTime};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use std::collections::{BTreeMap, VecDeque};
+use std::sync::Arc;
+
+/// Where a vehicle's motion comes from.
+#[derive(Debug, Clone)]
+enum Motion {
+    Manhattan(Manhattan),
+    Static,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// Handed to the channel, not on air yet.
+    Pending,
+    /// On air.
+    OnAir,
+    /// Sent; waiting for an implicit ACK until the deadline.
+    AwaitAck(SimTime),
+}
+
+/// The beacon a vehicle is currently trying to deliver.
+#[derive(Debug, Clone, Copy)]
+struct Service {
+    frame: Frame,
+    cw: u32,
+    req_id: u64,
+    phase: Phase,
+    acked: bool,
+}
+
+/// A vehicle: mobility, beacon generation, queue, adaptive CW, implicit ACKs,
+/// retransmissions and the beacon-rate game.
+#[derive(Debug)]
+pub struct Vehicle {
+    id: NodeId,
+    sc: Arc<Scenario>,
+    motion: Motion,
+    kin: Kinematics,
+    rng: ChaCha8Rng,
+    density: DensityEstimator,
+    policy: RatePolicyKind,
+    rate_hz: f64,
+    next_gen: SimTime,
+    last_gen: Option<SimTime>,
+    next_msg: u32,
+    next_rate_update: Option<SimTime>,
+    next_state: SimTime,
+    service: Option<Service>,
+    queued: Option<Frame>,
+    tx_ended: bool,
+    next_req: u64,
+    dropped: u32,
+    out: VecDeque<Uplink>,
+}
+
+#[derive(Debug, Clone)]
+enum RatePolicyKind {
+    Game(PaperRateGame),
+    Fixed(FixedRate),
+}
+
+impl RatePolicyKind {
+    fn policy(&self) -> &dyn RatePolicy {
+        match self {
+            RatePolicyKind::Game(g) => g,
+            RatePolicyKind::Fixed(f) => f,
+        }
+    }
+}
+
+fn interval(rate_hz: f64) -> SimDuration {
+    SimDuration::from_secs_f64(1.0 / rate_hz)
+}
+
+impl Vehicle {
+    /// Vehicle `id` of the scenario, placed by its own mobility stream.
+    pub fn new(id: NodeId, sc: Arc<Scenario>) -> Vehicle {
+        let (motion, kin) = match &sc.static_positions {
+            Some(ps) => {
+                let (x, y) = ps[id as usize];
+                (Motion::Static, Kinematics::fixed(x, y))
+            }
+            None => {
+                let m = Manhattan::place(&sc.manhattan, node_rng(sc.seed, Stream::Mobility, id));
+                let k = m.kinematics();
+                (Motion::Manhattan(m), k)
+            }
+        };
+        let policy = if sc.mech.rate_game {
+            RatePolicyKind::Game(PaperRateGame::new(&sc.config.rate_game))
+        } else {
+            RatePolicyKind::Fixed(FixedRate)
+        };
+        Vehicle {
+            id,
+            motion,
+            kin,
+            rng: node_rng(sc.seed, Stream::Mac, id),
+            density: DensityEstimator::new(sc.n_est_window, sc.nodes() as usize),
+            policy,
+            rate_hz: sc.initial_rate_hz,
+            next_gen: SimTime::ZERO,
+            last_gen: None,
+            next_msg: 0,
+            next_rate_update: None,
+            next_state: SimTime::ZERO,
+            service: None,
+            queued: None,
+            tx_ended: false,
+            next_req: 0,
+            dropped: 0,
+            out: VecDeque::new(),
+            sc,
+        }
+    }
+
+    /// Current kinematics.
+    pub fn kinematics(&self) -> Kinematics {
+        self.kin
+    }
+
+    /// Current beacon rate [Hz].
+    pub fn rate_hz(&self) -> f64 {
+        self.rate_hz
+    }
+
+    /// N_est at `t`.
+    pub fn n_est(&self, t: SimTime) -> u32 {
+        self.density.count(t)
+    }
+
+    fn submit(&mut self, frame: Frame, cw: u32) -> u64 {
+        let req_id = self.next_req;
+        self.next_req += 1;
+        let backoff_slots = self.rng.random_range(0..=cw);
+        self.out.push_back(Uplink::Tx(TxRequest {
+            req_id,
+            frame,
+            tx_power_dbm: self.sc.vehicle_tx_power_dbm,
+            aifs: self.sc.aifs,
+            backoff_slots,
+        }));
+        req_id
+    }
+
+    fn start_service(&mut self, frame: Frame, now: SimTime) {
+        let cw = self.sc.cw.cw_min(self.density.count(now));
+        let req_id = self.submit(frame, cw);
+        self.service = Some(Service { frame, cw, req_id, phase: Phase::Pending, acked: false });
+    }
+
+    fn generate(&mut self, now: SimTime) {
+        let msg_id = self.next_msg;
+        self.next_msg += 1;
+        let (x_m, y_m) = self.kin.position_at(now);
+        let frame = Frame {
+            sender: self.id,
+            kind: FrameKind::Beacon,
+            origin: self.id,
+            msg_id,
+            gen_time: now,
+            attempt: 0,
+            x_m,
+            y_m,
+            speed_mps: self.kin.speed_mps(),
+            heading_rad: self.kin.heading_rad(),
+        };
+        self.out.push_back(Uplink::Generated { msg_id, gen_time: now });
+        self.last_gen = Some(now);
+        self.next_gen = now + interval(self.rate_hz);
+        match self.service.map(|s| s.phase) {
+            None | Some(Phase::AwaitAck(_)) => self.start_service(frame, now),
+            // Supersede: the new request replaces the one still waiting for the medium.
+            Some(Phase::Pending) => {
+                self.dropped += 1;
+                self.start_service(frame, now)
+            }
+            Some(Phase::OnAir) => {
+                if self.queued.replace(frame).is_some() {
+                    self.dropped += 1;
+                }
+            }
+        }
+    }
+
+    fn on_tx_ended(&mut self, now: SimTime) {
+        if let Some(frame) = self.queued.take() {
+            self.start_service(frame, now);
+            return;
+        }
+        let Some(s) = self.service.as_mut() else { return };
+        if !s.acked && (s.frame.attempt as u32) < self.sc.max_retransmissions {
+            s.phase = Phase::AwaitAck(now + self.sc.ack_timeout);
+        } else {
+            self.service = None;
+        }
+    }
+
+    fn on_ack_timeout(&mut self, _now: SimTime) {
+        let Some(s) = self.service else { return };
+        if s.acked {
+            self.service = None;
+            return;
+        }
+        let mut frame = s.frame;
+        frame.attempt += 1;
+        let cw = doubled_cw(s.cw, self.sc.cw.cw_max);
+        let req_id = self.submit(frame, cw);
+        self.service = Some(Service { frame, cw, req_id, phase: Phase::Pending, acked: false });
+    }
+
+    fn state(&self, now: SimTime) -> NodeState {
+        let n_est = self.density.count(now);
+        let pending = matches!(self.service, Some(Service { phase: Phase::Pending, .. })) as u32;
+        NodeState {
+            t: now,
+            n_est,
+            cw: self.sc.cw.cw_min(n_est),
+            beacon_rate_hz: self.rate_hz,
+            tx_power_dbm: self.sc.vehicle_tx_power_dbm,
+            queue_len: pending + self.queued.is_some() as u32,
+            dropped: self.dropped,
+        }
+    }
+
+    fn ack_deadline(&self) -> Option<SimTime> {
+        match self.service {
+            Some(Service { phase: Phase::AwaitAck(d), .. }) => Some(d),
+            _ => None,
+        }
+    }
+
+    fn motion_event(&self) -> Option<SimTime> {
+        match &self.motion {
+            Motion::Manhattan(m) => Some(m.next_event()),
+            Motion::Static => None,
+        }
+    }
+}
+
+impl NodeMachine for Vehicle {
+    fn id(&self) -> NodeId {
+        self.id
+    }
+
+    fn start(&mut self, now: SimTime) {
+        self.out.push_back(Uplink::Kinematics(self.kin));
+        let offset = self.rng.random::<f64>() * interval(self.rate_hz).as_secs_f64();
+        self.next_gen = now + SimDuration::from_secs_f64(offset);
+        self.next_state = now;
+        self.next_rate_update = match self.policy {
+            RatePolicyKind::Game(_) => Some(now + self.sc.rate_interval),
+            RatePolicyKind::Fixed(_) => None,
+        };
+    }
+
+    fn handle_downlink(&mut self, d: &Downlink) {
+        match *d {
+            Downlink::TxStarted { req_id, .. } => {
+                if let Some(s) = self.service.as_mut().filter(|s| s.req_id == req_id) {
+                    s.phase = Phase::OnAir;
+                }
+            }
+            Downlink::TxEnded { req_id, .. } => {
+                if self.service.is_some_and(|s| s.req_id == req_id) {
+                    self.tx_ended = true;
+                }
+            }
+            Downlink::Rx(ref rx) => {
+                self.density.observe(rx.frame.sender, rx.t);
+                let f = &rx.frame;
+                if f.kind == FrameKind::Relay && f.origin == self.id {
+                    if let Some(s) = self.service.as_mut().filter(|s| s.frame.msg_id == f.msg_id) {
+                        s.acked = true;
+                        if matches!(s.phase, Phase::AwaitAck(_)) {
+                            self.service = None;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn handle_step(&mut self, now: SimTime) {
+        if std::mem::take(&mut self.tx_ended) {
+            self.on_tx_ended(now);
+        }
+        // Timers due now, in a fixed order on ties: motion, rate game, beacon, ACK, state.
+        loop {
+            if self.motion_event().is_some_and(|t| t <= now) {
+                if let Motion::Manhattan(m) = &mut self.motion {
+                    self.kin = m.advance(&self.sc.manhattan);
+                    self.out.push_back(Uplink::Kinematics(self.kin));
+                }
+            } else if self.next_rate_update.is_some_and(|t| t <= now) {
+                let n = self.density.count(now);
+                let new = self.policy.policy().choose(n, self.rate_hz);
+                if new != self.rate_hz {
+                    self.rate_hz = new;
+                    if let Some(last) = self.last_gen {
+                        self.next_gen = (last + interval(new)).max(now);
+                    }
+                }
+                self.next_rate_update = Some(now + self.sc.rate_interval);
+            } else if self.next_gen <= now {
+                self.generate(now);
+            } else if self.ack_deadline().is_some_and(|t| t <= now) {
+                self.on_ack_timeout(now);
+            } else if self.next_state <= now {
+                let s = self.state(now);
+                self.out.push_back(Uplink::State(s));
+                self.next_state = now + self.sc.state_interval;
+            } else {
+                break;
+            }
+        }
+    }
+
+    fn poll_uplink(&mut self) -> Option<Uplink> {
+        self.out.pop_front()
+    }
+
+    fn ready(&self) -> Ready {
+        let mut next = self.next_gen.min(self.next_state);
+        for t in [self.motion_event(), self.next_rate_update, self.ack_deadline()].into_iter().flatten() {
+            next = next.min(t);
+        }
+        Ready { next_event: Some(next), reactive: false }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct QueuedRelay {
+    frame: Frame,
+    enqueued: SimTime,
+}
+
+/// An RSU: relay queue with aging and duplicate suppression, and the power game.
+#[derive(Debug)]
+pub struct Rsu {
+    id: NodeId,
+    sc: Arc<Scenario>,
+    kin: Kinematics,
+    rng: ChaCha8Rng,
+    density: DensityEstimator,
+    power_dbm: f64,
+    queue: VecDeque<QueuedRelay>,
+    pending: Option<(u64, (NodeId, u32))>,
+    on_air: Option<u64>,
+    cancel_pending: bool,
+    seen: BTreeMap<(NodeId, u32), SimTime>,
+    next_power_update: Option<SimTime>,
+    next_state: SimTime,
+    next_prune: SimTime,
+    next_req: u64,
+    dropped: u32,
+    out: VecDeque<Uplink>,
+}
+
+impl Rsu {
+    /// RSU `id` (a node id, i.e. vehicles + k) of the scenario.
+    pub fn new(id: NodeId, sc: Arc<Scenario>) -> Rsu {
+        let (x, y) = sc.rsu_positions[(id - sc.vehicles) as usize];
+        Rsu {
+            id,
+            kin: Kinematics::fixed(x, y),
+            rng: node_rng(sc.seed, Stream::Mac, id),
+            density: DensityEstimator::new(sc.n_est_window, sc.nodes() as usize),
+            power_dbm: sc.rsu_initial_power_dbm,
+            queue: VecDeque::new(),
+            pending: None,
+            on_air: None,
+            cancel_pending: false,
+            seen: BTreeMap::new(),
+            next_power_update: None,
+            next_state: SimTime::ZERO,
+            next_prune: SimTime::ZERO,
+            next_req: 0,
+            dropped: 0,
+            out: VecDeque::new(),
+            sc,
+        }
+    }
+
+    /// Current transmit power [dBm].
+    pub fn power_dbm(&self) -> f64 {
+        self.power_dbm
+    }
+
+    /// Forwarding queue length, the request handed to the channel included.
+    pub fn queue_len(&self) -> usize {
+        self.queue.len() + self.pending.is_some() as usize
+    }
+
+    fn try_submit(&mut self, now: SimTime) {
+        if self.pending.is_some() || self.on_air.is_some() {
+            return;
+        }
+        while let Some(q) = self.queue.pop_front() {
+            if now.saturating_since(q.enqueued) > self.sc.relay_max_age {
+                self.dropped += 1;
+                continue;
+            }
+            let req_id = self.next_req;
+            self.next_req += 1;
+            let backoff_slots = self.rng.random_range(0..=self.sc.rsu_cw);
+            self.out.push_back(Uplink::Tx(TxRequest {
+                req_id,
+                frame: q.frame,
+                tx_power_dbm: self.power_dbm,
+                aifs: self.sc.aifs,
+                backoff_slots,
+            }));
+            self.pending = Some((req_id, (q.frame.origin, q.frame.msg_id)));
+            return;
+        }
+    }
+}
+
+impl NodeMachine for Rsu {
+    fn id(&self) -> NodeId {
+        self.id
+    }
+
+    fn start(&mut self, now: SimTime) {
+        self.out.push_back(Uplink::Kinematics(self.kin));
+        self.next_state = now;
+        self.next_prune = now + SimDuration::from_millis(1000);
+        if self.sc.mech.power_game {
+            self.next_power_update = Some(now + self.sc.power_interval);
+        }
+    }
+
+    fn handle_downlink(&mut self, d: &Downlink) {
+        match *d {
+            Downlink::TxStarted { req_id, .. } => {
+                if self.pending.is_some_and(|(r, _)| r == req_id) {
+                    self.pending = None;
+                    self.cancel_pending = false;
+                    self.on_air = Some(req_id);
+                }
+            }
+            Downlink::TxEnded { req_id, .. } => {
+                if self.on_air == Some(req_id) {
+                    self.on_air = None;
+                }
+            }
+            Downlink::Rx(ref rx) => {
+                self.density.observe(rx.frame.sender, rx.t);
+                if !self.sc.mech.rsu_relaying {
+                    return;
+                }
+                let f = rx.frame;
+                let key = (f.origin, f.msg_id);
+                match f.kind {
+                    FrameKind::Beacon => {
+                        if self.seen.insert(key, f.gen_time).is_none() {
+                            if self.queue.len() >= self.sc.relay_capacity {
+                                self.queue.pop_front();
+                                self.dropped += 1;
+                            }
+                            let frame = Frame { sender: self.id, kind: FrameKind::Relay, ..f };
+                            self.queue.push_back(QueuedRelay { frame, enqueued: rx.t });
+                        }
+                    }
+                    FrameKind::Relay => {
+                        self.seen.insert(key, f.gen_time);
+                        if self.sc.suppress_duplicates {
+                            let before = self.queue.len();
+                            self.queue.retain(|q| (q.frame.origin, q.frame.msg_id) != key);
+                            self.dropped += (before - self.queue.len()) as u32;
+                            if self.pending.is_some_and(|(_, k)| k == key) {
+                                self.cancel_pending = true;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn handle_step(&mut self, now: SimTime) {
+        if std::mem::take(&mut self.cancel_pending) {
+            if let Some((req_id, _)) = self.pending.take() {
+                self.out.push_back(Uplink::CancelTx { req_id });
+                self.dropped += 1;
+            }
+        }
+        loop {
+            if self.next_power_update.is_some_and(|t| t <= now) {
+                self.power_dbm = self.sc.power_game.choose(self.queue_len(), self.power_dbm);
+                self.next_power_update = Some(now + self.sc.power_interval);
+            } else if self.next_state <= now {
+                let n_est = self.density.count(now);
+                self.out.push_back(Uplink::State(NodeState {
+                    t: now,
+                    n_est,
+                    cw: self.sc.rsu_cw,
+                    beacon_rate_hz: 0.0,
+                    tx_power_dbm: self.power_dbm,
+                    queue_len: self.queue_len() as u32,
+                    dropped: self.dropped,
+                }));
+                self.next_state = now + self.sc.state_interval;
+            } else if self.next_prune <= now {
+                // Forget beacons too old to be relayed or matter for suppression.
+                let horizon = self.sc.relay_max_age + self.sc.deadline + SimDuration::from_millis(1000);
+                self.seen.retain(|_, g| now.saturating_since(*g) <= horizon);
+                self.next_prune = now + SimDuration::from_millis(1000);
+            } else {
+                break;
+            }
+        }
+        self.try_submit(now);
+    }
+
+    fn poll_uplink(&mut self) -> Option<Uplink> {
+        self.out.pop_front()
+    }
+
+    fn ready(&self) -> Ready {
+        let mut next = self.next_state.min(self.next_prune);
+        if let Some(t) = self.next_power_update {
+            next = next.min(t);
+        }
+        Ready { next_event: Some(next), reactive: self.sc.mech.rsu_relaying }
+    }
+}
+
+/// Either kind of node, for drivers that hold them in one list.
+#[derive(Debug)]
+pub enum Node {
+    /// A vehicle.
+    Vehicle(Box<Vehicle>),
+    /// An RSU.
+    Rsu(Box<Rsu>),
+}
+
+impl Node {
+    /// Build node `id` of the scenario.
+    pub fn new(id: NodeId, sc: &Arc<Scenario>) -> Node {
+        if id < sc.vehicles {
+            Node::Vehicle(Box::new(Vehicle::new(id, sc.clone())))
+        } else {
+            Node::Rsu(Box::new(Rsu::new(id, sc.clone())))
+        }
+    }
+}
+
+macro_rules! dispatch {
+    ($self:ident, $n:ident => $e:expr) => {
+        match $self {
+            Node::Vehicle($n) => $e,
+            Node::Rsu($n) => $e,
+        }
+    };
+}
+
+impl NodeMachine for Node {
+    fn id(&self) -> NodeId {
+        dispatch!(self, n => n.id())
+    }
+    fn start(&mut self, now: SimTime) {
+        dispatch!(self, n => n.start(now))
+    }
+    fn handle_downlink(&mut self, d: &Downlink) {
+        dispatch!(self, n => n.handle_downlink(d))
+    }
+    fn handle_step(&mut self, now: SimTime) {
+        dispatch!(self, n => n.handle_step(now))
+    }
+    fn poll_uplink(&mut self) -> Option<Uplink> {
+        dispatch!(self, n => n.poll_uplink())
+    }
+    fn ready(&self) -> Ready {
+        dispatch!(self, n => n.ready())
+    }
+}

@@ -1,0 +1,85 @@
+//! Physical layer: airtime, noise floor, power units and the decoding thresholds.
+
+use crate::config::PhyConfig;
+use crate::time::SimDuration;
+
+/// Convert a power from dBm to mW.
+#[inline]
+pub fn dbm_to_mw(dbm: f64) -> f64 {
+    10f64.powf(dbm / 10.0)
+}
+
+/// Convert a power from mW to dBm.
+#[inline]
+pub fn mw_to_dbm(mw: f64) -> f64 {
+    10.0 * mw.log10()
+}
+
+/// Derived PHY constants of a scenario.
+#[derive(Debug, Clone, Copy)]
+pub struct Phy {
+    /// Airtime of one beacon, T_tx = bytes·8/rate + overhead.
+    pub airtime: SimDuration,
+    /// Receiver noise floor N_f [dBm].
+    pub noise_floor_dbm: f64,
+    /// Noise floor [mW].
+    pub noise_mw: f64,
+    /// SNR threshold [dB].
+    pub snr_threshold_db: f64,
+    /// SINR threshold [dB].
+    pub sinr_threshold_db: f64,
+    /// SINR threshold as a linear ratio.
+    pub sinr_threshold_lin: f64,
+    /// Minimum received power that meets the SNR threshold [dBm].
+    pub min_rx_dbm: f64,
+    /// Carrier-sense threshold [mW].
+    pub cca_mw: f64,
+}
+
+impl Phy {
+    /// Derive the constants from the config.
+    pub fn new(c: &PhyConfig) -> Phy {
+        let noise_floor_dbm = noise_floor_dbm(c.noise_density_dbm_hz, c.bandwidth_hz, c.noise_figure_db);
+        Phy {
+            airtime: airtime(c.beacon_bytes, c.data_rate_bps, c.phy_overhead_us),
+            noise_floor_dbm,
+            noise_mw: dbm_to_mw(noise_floor_dbm),
+            snr_threshold_db: c.snr_threshold_db,
+            sinr_threshold_db: c.sinr_threshold_db,
+            sinr_threshold_lin: 10f64.powf(c.sinr_threshold_db / 10.0),
+            min_rx_dbm: noise_floor_dbm + c.snr_threshold_db,
+            cca_mw: dbm_to_mw(c.cca_threshold_dbm),
+        }
+    }
+}
+
+/// N_f = N_0 + 10·log10(BW) + NF [dBm].
+pub fn noise_floor_dbm(noise_density_dbm_hz: f64, bandwidth_hz: f64, noise_figure_db: f64) -> f64 {
+    noise_density_dbm_hz + 10.0 * bandwidth_hz.log10() + noise_figure_db
+}
+
+/// T_tx = bytes·8 / rate + overhead, rounded to the ns.
+pub fn airtime(bytes: u32, data_rate_bps: f64, overhead_us: f64) -> SimDuration {
+    SimDuration::from_secs_f64(bytes as f64 * 8.0 / data_rate_bps + overhead_us * 1e-6)
+}
+
+/// SINR of a signal over noise plus interference, all in mW, as dB.
+#[inline]
+pub fn sinr_db(signal_mw: f64, noise_mw: f64, interference_mw: f64) -> f64 {
+    mw_to_dbm(signal_mw / (noise_mw + interference_mw))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn worked_values() {
+        let p = Phy::new(&PhyConfig::default());
+        assert!((p.noise_floor_dbm - (-108.67)).abs() < 0.005, "{}", p.noise_floor_dbm);
+        assert_eq!(p.airtime, SimDuration::from_micros(420));
+        assert!((dbm_to_mw(20.0) - 100.0).abs() < 1e-9);
+        assert!((mw_to_dbm(1.0)).abs() < 1e-12);
+        assert!((sinr_db(10.0, 1.0, 9.0) - 0.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,166 @@
+//! Channel propagation: log-distance path loss with LOS/NLOS states and shadowing.
+
+use crate::config::{LosModel, PropagationConfig};
+use rand::Rng;
+use rand_distr::StandardNormal;
+
+/// Parameters of one propagation state.
+#[derive(Debug, Clone, Copy)]
+struct StateParams {
+    exponent: f64,
+    sigma_db: f64,
+}
+
+/// The propagation model of a scenario.
+#[derive(Debug, Clone)]
+pub struct Propagation {
+    pl_d0_db: f64,
+    d0_m: f64,
+    los: StateParams,
+    nlos: StateParams,
+    model: LosModel,
+    a: f64,
+    b_per_m: f64,
+}
+
+/// One realised link: its state and loss.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkDraw {
+    /// Line of sight.
+    pub los: bool,
+    /// Path loss including shadowing [dB].
+    pub path_loss_db: f64,
+}
+
+impl Propagation {
+    /// Build from the config.
+    pub fn new(c: &PropagationConfig) -> Propagation {
+        Propagation {
+            pl_d0_db: c.pl_d0_db,
+            d0_m: c.d0_m,
+            los: StateParams { exponent: c.los_exponent, sigma_db: c.los_sigma_db },
+            nlos: StateParams { exponent: c.nlos_exponent, sigma_db: c.nlos_sigma_db },
+            model: c.los_model,
+            a: c.tr37885_a,
+            b_per_m: c.tr37885_b_per_m,
+        }
+    }
+
+    /// The LOS model in use.
+    pub fn model(&self) -> LosModel {
+        self.model
+    }
+
+    /// P_LOS(d) of the model (for `same-street`, the caller decides; this returns 1).
+    pub fn p_los(&self, distance_m: f64) -> f64 {
+        match self.model {
+            LosModel::Tr37885 => (self.a * (-self.b_per_m * distance_m).exp()).min(1.0),
+            LosModel::AlwaysLos | LosModel::SameStreet => 1.0,
+            LosModel::AlwaysNlos => 0.0,
+        }
+    }
+
+    /// Mean path loss without shadowing [dB]; distances below d0 are clamped to d0.
+    pub fn mean_path_loss_db(&self, distance_m: f64, los: bool) -> f64 {
+        let s = if los { self.los } else { self.nlos };
+        let d = distance_m.max(self.d0_m);
+        self.pl_d0_db + 10.0 * s.exponent * (d / self.d0_m).log10()
+    }
+
+    /// Distance at which the mean path loss equals `loss_db` [m].
+    pub fn range_for_loss_m(&self, loss_db: f64, los: bool) -> f64 {
+        let s = if los { self.los } else { self.nlos };
+        self.d0_m * 10f64.powf((loss_db - self.pl_d0_db) / (10.0 * s.exponent))
+    }
+
+    /// Draw the state and loss of one link. `same_street` is only used by that model.
+    /// The draws are taken in a fixed order (LOS uniform, then shadowing normal) so
+    /// that a link's outcome depends only on its own stream.
+    #[inline]
+    pub fn draw<R: Rng>(&self, distance_m: f64, same_street: bool, rng: &mut R) -> LinkDraw {
+        let los = match self.model {
+            LosModel::Tr37885 => {
+                let p = self.p_los(distance_m);
+                let u: f64 = rng.random();
+                u < p
+            }
+            LosModel::AlwaysLos => true,
+            LosModel::AlwaysNlos => false,
+            LosModel::SameStreet => same_street,
+        };
+        let s = if los { self.los } else { self.nlos };
+        let mut pl = self.mean_path_loss_db(distance_m, los);
+        if s.sigma_db > 0.0 {
+            let z: f64 = rng.sample(StandardNormal);
+            pl += s.sigma_db * z;
+        }
+        LinkDraw { los, path_loss_db: pl }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::PhyConfig;
+    use crate::phy::Phy;
+
+    fn prop() -> Propagation {
+        Propagation::new(&PropagationConfig::default())
+    }
+
+    #[test]
+    fn range_facts() {
+        let p = prop();
+        let phy = Phy::new(&PhyConfig::default());
+        // SNR threshold at 20 dBm, no shadowing: ~12.0 km LOS, ~1.26 km NLOS.
+        let budget = 20.0 - phy.min_rx_dbm;
+        let los = p.range_for_loss_m(budget, true);
+        let nlos = p.range_for_loss_m(budget, false);
+        assert!((los - 12_000.0).abs() < 150.0, "LOS SNR range {los}");
+        assert!((nlos - 1_260.0).abs() < 15.0, "NLOS SNR range {nlos}");
+        // CCA (-85 dBm) range: ~1.0 km LOS, ~193 m NLOS.
+        let cca_los = p.range_for_loss_m(20.0 + 85.0, true);
+        let cca_nlos = p.range_for_loss_m(20.0 + 85.0, false);
+        assert!((cca_los - 1_000.0).abs() < 20.0, "LOS CCA range {cca_los}");
+        assert!((cca_nlos - 193.0).abs() < 2.0, "NLOS CCA range {cca_nlos}");
+    }
+
+    #[test]
+    fn path_loss_formula() {
+        let p = prop();
+        assert!((p.mean_path_loss_db(1.0, true) - 47.85).abs() < 1e-12);
+        assert!((p.mean_path_loss_db(0.2, true) - 47.85).abs() < 1e-12, "clamped to d0");
+        assert!((p.mean_path_loss_db(100.0, true) - (47.85 + 38.0)).abs() < 1e-9);
+        assert!((p.mean_path_loss_db(100.0, false) - (47.85 + 50.0)).abs() < 1e-9);
+        assert_eq!(p.p_los(0.0), 1.0);
+        assert!((p.p_los(100.0) - 1.05 * (-1.14f64).exp()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn zero_sigma_is_deterministic_and_shadowing_has_its_sigma() {
+        let mut c = PropagationConfig { los_model: LosModel::AlwaysNlos, ..Default::default() };
+        c.nlos_sigma_db = 0.0;
+        let p = Propagation::new(&c);
+        let mut rng = rand_pcg::Pcg64Mcg::new(5);
+        let d = p.draw(150.0, false, &mut rng);
+        assert_eq!(d.path_loss_db, p.mean_path_loss_db(150.0, false));
+        let p = prop();
+        let n = 20_000;
+        let (mut s, mut s2, mut nl) = (0.0, 0.0, 0);
+        for _ in 0..n {
+            let d = p.draw(300.0, false, &mut rng);
+            if !d.los {
+                let x = d.path_loss_db - p.mean_path_loss_db(300.0, false);
+                s += x;
+                s2 += x * x;
+                nl += 1;
+            }
+        }
+        let mean = s / nl as f64;
+        let sd = (s2 / nl as f64 - mean * mean).sqrt();
+        assert!((sd - 4.0).abs() < 0.15, "sd {sd}");
+        let frac_nlos = nl as f64 / n as f64;
+        let expect = 1.0 - p.p_los(300.0);
+        assert!((frac_nlos - expect).abs() < 0.02, "{frac_nlos} vs {expect}");
+    }
+}

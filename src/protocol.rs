@@ -1,0 +1,185 @@
+//! The node/channel protocol: what a vehicle or RSU and the channel exchange.
+//!
+//! The semantics are binding for every transport (see `docs` in the README):
+//!
+//! * Time belongs to the channel. At each instant `t` the channel first processes its
+//!   own events at `t` (frame ends, then every transmission whose backoff expires at
+//!   `t`, as one batch), then hands each node its [`Downlink`]s for `t` in order and
+//!   lets it run its own timers due at `t` (downlinks first, then timers).
+//! * The node then answers with its [`Uplink`]s and a [`Ready`] naming its next own
+//!   event. The channel applies the uplinks of instant `t` in ascending node-id order
+//!   and never advances past a time at which some node might still submit something.
+//! * A transmit request made at `t` goes on air no earlier than the first slot
+//!   boundary after `t`, so nothing a node says at `t` can change what happened at `t`.
+//! * A node that is not reactive (a vehicle) never answers a reception with an
+//!   uplink, so its receptions may be batched until its next event; a node is always
+//!   asked to answer a `TxEnded` and its own timers.
+
+use crate::mobility::Kinematics;
+use crate::time::{SimDuration, SimTime};
+
+/// Dense node id: vehicles are `0..V`, RSUs `V..V+K`.
+pub type NodeId = u32;
+
+/// What kind of node.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum NodeKind {
+    /// A vehicle (`/v2x/veh_<i>`).
+    Vehicle,
+    /// A roadside unit (`/v2x/rsu_<k>`).
+    Rsu,
+}
+
+/// What a frame on air is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum FrameKind {
+    /// A vehicle's own beacon (first transmission or a retransmission).
+    Beacon,
+    /// An RSU relay of a vehicle's beacon.
+    Relay,
+}
+
+/// A frame as it goes on air: the beacon content and who it is from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    /// The node transmitting this frame.
+    pub sender: NodeId,
+    /// Beacon or relay.
+    pub kind: FrameKind,
+    /// The vehicle whose beacon this is.
+    pub origin: NodeId,
+    /// The origin's beacon sequence number.
+    pub msg_id: u32,
+    /// When the origin generated the beacon.
+    pub gen_time: SimTime,
+    /// 0 for a first transmission, k for the k-th retransmission.
+    pub attempt: u8,
+    /// Origin position at generation, x [m].
+    pub x_m: f64,
+    /// Origin position at generation, y [m].
+    pub y_m: f64,
+    /// Origin speed at generation [m/s].
+    pub speed_mps: f64,
+    /// Origin heading at generation, counter-clockwise from +x [rad].
+    pub heading_rad: f64,
+}
+
+/// A transmit request: the frame and how to access the medium.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TxRequest {
+    /// Node-chosen id, echoed in `TxStarted`/`TxEnded`.
+    pub req_id: u64,
+    /// The frame.
+    pub frame: Frame,
+    /// Transmit power [dBm].
+    pub tx_power_dbm: f64,
+    /// Arbitration inter-frame space of this node.
+    pub aifs: SimDuration,
+    /// Backoff drawn by the node, counted down by the channel while idle [slots].
+    pub backoff_slots: u32,
+}
+
+/// The node's reported state, for `/v2x/<node>/state` and the time series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodeState {
+    /// When sampled.
+    pub t: SimTime,
+    /// Density estimate [nodes].
+    pub n_est: u32,
+    /// Current minimum contention window [slots].
+    pub cw: u32,
+    /// Beacon rate [Hz] (0 for RSUs).
+    pub beacon_rate_hz: f64,
+    /// Transmit power [dBm].
+    pub tx_power_dbm: f64,
+    /// Frames waiting for the channel [frames].
+    pub queue_len: u32,
+    /// Frames the node dropped so far (superseded, overflow, aged, suppressed) [frames].
+    pub dropped: u32,
+}
+
+/// Node → channel.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Uplink {
+    /// Position and velocity from `t` on.
+    Kinematics(Kinematics),
+    /// Queue a frame; replaces a request of this node not yet on air.
+    Tx(TxRequest),
+    /// Withdraw a request not yet on air (ignored if it already started).
+    CancelTx {
+        /// The request.
+        req_id: u64,
+    },
+    /// A new beacon was generated (ground truth for the loss rate).
+    Generated {
+        /// Sequence number.
+        msg_id: u32,
+        /// Generation instant.
+        gen_time: SimTime,
+    },
+    /// A state sample.
+    State(NodeState),
+}
+
+/// Channel → node.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Downlink {
+    /// The request went on air at `t`.
+    TxStarted {
+        /// The request.
+        req_id: u64,
+        /// Instant.
+        t: SimTime,
+    },
+    /// The frame ended at `t`.
+    TxEnded {
+        /// The request.
+        req_id: u64,
+        /// Instant.
+        t: SimTime,
+    },
+    /// A frame was decoded; only decoded frames are delivered.
+    Rx(RxInfo),
+}
+
+/// A decoded frame at a receiver.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RxInfo {
+    /// End of the frame (decode instant).
+    pub t: SimTime,
+    /// The frame.
+    pub frame: Frame,
+    /// Received power [dBm].
+    pub rx_power_dbm: f64,
+    /// Minimum SINR over the frame [dB].
+    pub sinr_db: f64,
+    /// Distance at the start of the frame [m].
+    pub distance_m: f64,
+    /// Line of sight.
+    pub los: bool,
+}
+
+/// A node's answer that closes its part of a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Ready {
+    /// Its next own event (None: none scheduled).
+    pub next_event: Option<SimTime>,
+    /// Whether a reception can make it submit at once.
+    pub reactive: bool,
+}
+
+/// A node state machine (sans-IO): `handle_*` inputs, `poll_*` outputs.
+pub trait NodeMachine {
+    /// The node's id.
+    fn id(&self) -> NodeId;
+    /// Start at time zero; queues the first uplinks.
+    fn start(&mut self, now: SimTime);
+    /// One downlink of the current instant (call in the channel's order).
+    fn handle_downlink(&mut self, d: &Downlink);
+    /// Run timers due at or before `now`, then act on everything handled this instant.
+    fn handle_step(&mut self, now: SimTime);
+    /// The next uplink, if any.
+    fn poll_uplink(&mut self) -> Option<Uplink>;
+    /// The answer closing this instant.
+    fn ready(&self) -> Ready;
+}

@@ -1,0 +1,172 @@
+//! A validated scenario: the config turned into the typed parameters the model uses.
+
+use crate::config::{Config, ConfigError, Mechanisms, MobilityModel};
+use crate::games::PowerGame;
+use crate::mac::CwRule;
+use crate::mobility::{Grid, ManhattanParams};
+use crate::phy::Phy;
+use crate::propagation::Propagation;
+use crate::protocol::{NodeId, NodeKind};
+use crate::time::{SimDuration, SimTime};
+
+/// Everything the node and channel machines need, derived once from a [`Config`].
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// The config it came from (for outputs).
+    pub config: Config,
+    /// Master seed.
+    pub seed: u64,
+    /// End of the run.
+    pub end: SimTime,
+    /// Beacons generated before this are not evaluated.
+    pub warmup: SimTime,
+    /// Number of vehicles.
+    pub vehicles: u32,
+    /// Number of RSUs.
+    pub rsus: u32,
+    /// The grid.
+    pub grid: Grid,
+    /// Mechanism switches.
+    pub mech: Mechanisms,
+    /// PHY constants.
+    pub phy: Phy,
+    /// Propagation model.
+    pub propagation: Propagation,
+    /// Slot time.
+    pub slot: SimDuration,
+    /// AIFS.
+    pub aifs: SimDuration,
+    /// Access after AIFS idle without backoff.
+    pub immediate_access: bool,
+    /// CW rule of vehicles.
+    pub cw: CwRule,
+    /// Retransmissions allowed per beacon.
+    pub max_retransmissions: u32,
+    /// Wait for an implicit ACK after a transmission ends.
+    pub ack_timeout: SimDuration,
+    /// N_est window.
+    pub n_est_window: SimDuration,
+    /// Vehicle transmit power [dBm].
+    pub vehicle_tx_power_dbm: f64,
+    /// Manhattan parameters.
+    pub manhattan: ManhattanParams,
+    /// Static vehicle positions [m], when the mobility is static.
+    pub static_positions: Option<Vec<(f64, f64)>>,
+    /// RSU positions [m].
+    pub rsu_positions: Vec<(f64, f64)>,
+    /// RSU CW [slots].
+    pub rsu_cw: u32,
+    /// Relay queue capacity [frames].
+    pub relay_capacity: usize,
+    /// Relay maximum age.
+    pub relay_max_age: SimDuration,
+    /// Duplicate suppression.
+    pub suppress_duplicates: bool,
+    /// Initial (and fixed) beacon rate [Hz].
+    pub initial_rate_hz: f64,
+    /// Rate game update interval.
+    pub rate_interval: SimDuration,
+    /// Power game.
+    pub power_game: PowerGame,
+    /// Initial RSU power [dBm].
+    pub rsu_initial_power_dbm: f64,
+    /// Power game update interval.
+    pub power_interval: SimDuration,
+    /// State sample interval.
+    pub state_interval: SimDuration,
+    /// Delivery deadline.
+    pub deadline: SimDuration,
+    /// Awareness range [m], None for unlimited.
+    pub awareness_range_m: Option<f64>,
+    /// CBR window.
+    pub cbr_window: SimDuration,
+    /// PRR bin [m].
+    pub prr_bin_m: f64,
+}
+
+impl Scenario {
+    /// Validate and derive.
+    pub fn new(config: &Config) -> Result<Scenario, ConfigError> {
+        config.validate()?;
+        let c = config;
+        let grid = Grid { radius_m: c.area.radius_m, spacing_m: c.area.grid_spacing_m };
+        let rsu_positions = if c.rsus.positions.is_empty() {
+            if c.rsus.count == 0 {
+                Vec::new()
+            } else {
+                grid.default_rsu_sites()
+            }
+        } else {
+            c.rsus.positions.iter().map(|p| (p[0], p[1])).collect()
+        };
+        let static_positions = match c.vehicles.mobility {
+            MobilityModel::Static => Some(c.vehicles.positions.iter().map(|p| (p[0], p[1])).collect()),
+            _ => None,
+        };
+        let us = |v: f64| SimDuration::from_secs_f64(v * 1e-6);
+        let ms = |v: f64| SimDuration::from_secs_f64(v * 1e-3);
+        Ok(Scenario {
+            config: c.clone(),
+            seed: c.seed,
+            end: SimTime::from_secs_f64(c.duration_s),
+            warmup: SimTime::from_secs_f64(c.warmup_s),
+            vehicles: c.vehicles.count,
+            rsus: c.rsus.count,
+            grid,
+            mech: c.mechanisms,
+            phy: Phy::new(&c.phy),
+            propagation: Propagation::new(&c.propagation),
+            slot: us(c.mac.slot_us),
+            aifs: us(c.mac.aifs_us),
+            immediate_access: c.mac.immediate_access,
+            cw: CwRule::new(&c.mac, c.mechanisms.adaptive_cw),
+            max_retransmissions: if c.mechanisms.retransmissions { c.mac.max_retransmissions } else { 0 },
+            ack_timeout: ms(c.mac.implicit_ack_timeout_ms),
+            n_est_window: SimDuration::from_secs_f64(c.mac.n_est_window_s),
+            vehicle_tx_power_dbm: c.vehicles.tx_power_dbm,
+            manhattan: ManhattanParams::new(grid, &c.vehicles),
+            static_positions,
+            rsu_positions,
+            rsu_cw: c.rsus.cw,
+            relay_capacity: c.relay.queue_capacity as usize,
+            relay_max_age: ms(c.relay.max_age_ms),
+            suppress_duplicates: c.relay.suppress_duplicates,
+            initial_rate_hz: c.rate_game.initial_rate_hz,
+            rate_interval: SimDuration::from_secs_f64(c.rate_game.update_interval_s),
+            power_game: PowerGame::new(&c.power_game),
+            rsu_initial_power_dbm: if c.mechanisms.power_game {
+                c.power_game.initial_power_dbm
+            } else {
+                c.power_game.default_power_dbm
+            },
+            power_interval: SimDuration::from_secs_f64(c.power_game.update_interval_s),
+            state_interval: ms(c.metrics.state_interval_ms),
+            deadline: SimDuration::from_secs_f64(c.metrics.deadline_s),
+            awareness_range_m: if c.metrics.awareness_range_m > 0.0 { Some(c.metrics.awareness_range_m) } else { None },
+            cbr_window: ms(c.metrics.cbr_window_ms),
+            prr_bin_m: c.metrics.prr_bin_m,
+        })
+    }
+
+    /// Total number of nodes (vehicles then RSUs).
+    pub fn nodes(&self) -> u32 {
+        self.vehicles + self.rsus
+    }
+
+    /// Kind of a node id.
+    pub fn kind(&self, id: NodeId) -> NodeKind {
+        if id < self.vehicles {
+            NodeKind::Vehicle
+        } else {
+            NodeKind::Rsu
+        }
+    }
+
+    /// ROS 2-style node name: `veh_<i>` or `rsu_<k>`.
+    pub fn node_name(&self, id: NodeId) -> String {
+        match self.kind(id) {
+            NodeKind::Vehicle => format!("veh_{id}"),
+            NodeKind::Rsu => format!("rsu_{}", id - self.vehicles),
+        }
+    }
+}
