@@ -6,7 +6,7 @@
 use crate::metrics::{Metrics, RxOutcome};
 use crate::mobility::Kinematics;
 use crate::phy::mw_to_dbm;
-use crate::protocol::{Downlink, NodeId, NodeKind, RxInfo, TxRequest, Uplink};
+use crate::protocol::{Downlink, NodeId, RxInfo, TxRequest, Uplink};
 use crate::rng::{link_key, link_rng};
 use crate::scenario::Scenario;
 use crate::time::SimTime;
@@ -50,7 +50,6 @@ struct PendingTx {
 
 #[derive(Debug, Clone)]
 struct Radio {
-    kind: NodeKind,
     kin: Kinematics,
     /// Transmissions so far (keys this node's link draws).
     tx_seq: u64,
@@ -61,13 +60,11 @@ struct Radio {
     pending: Option<PendingTx>,
     /// Frame id this receiver is locked on and its minimum SINR so far (linear).
     lock: Option<(u64, f64)>,
-    total_mw: f64,
 }
 
 #[derive(Debug, Clone, Copy)]
 struct Link {
     mw: f64,
-    dbm: f64,
     distance_m: f64,
     los: bool,
     outcome: RxOutcome,
@@ -115,6 +112,11 @@ pub struct ChannelEngine {
     positions: Vec<(f64, f64)>,
     positions_at: Option<SimTime>,
     out: Vec<(NodeId, Downlink)>,
+    link_pool: Vec<Vec<Link>>,
+    /// Summed received power of the frames on air, per node [mW] (hot, kept apart).
+    total_mw: Vec<f64>,
+    /// Own transmission or summed power ≥ CCA threshold, per node.
+    sensed: Vec<bool>,
     /// Ground-truth metrics.
     pub metrics: Metrics,
     /// Engine counters.
@@ -126,8 +128,7 @@ impl ChannelEngine {
     pub fn new(sc: Arc<Scenario>) -> ChannelEngine {
         let n = sc.nodes() as usize;
         let radios = (0..sc.nodes())
-            .map(|id| Radio {
-                kind: sc.kind(id),
+            .map(|_| Radio {
                 kin: Kinematics::fixed(0.0, 0.0),
                 tx_seq: 0,
                 transmitting: None,
@@ -135,7 +136,6 @@ impl ChannelEngine {
                 idle_since: SimTime::ZERO,
                 pending: None,
                 lock: None,
-                total_mw: 0.0,
             })
             .collect();
         ChannelEngine {
@@ -150,6 +150,9 @@ impl ChannelEngine {
             positions: vec![(0.0, 0.0); n],
             positions_at: None,
             out: Vec::new(),
+            link_pool: Vec::new(),
+            total_mw: vec![0.0; n],
+            sensed: vec![false; n],
             stats: EngineStats::default(),
             sc,
         }
@@ -220,13 +223,8 @@ impl ChannelEngine {
                     }
                     None => 0,
                 };
-                radio.pending = Some(PendingTx {
-                    req,
-                    remaining: req.backoff_slots,
-                    count_start: None,
-                    fire_at: None,
-                    version,
-                });
+                radio.pending =
+                    Some(PendingTx { req, remaining: req.backoff_slots, count_start: None, fire_at: None, version });
                 self.schedule(from, now, true);
             }
             Uplink::CancelTx { req_id } => {
@@ -349,15 +347,19 @@ impl ChannelEngine {
         }
     }
 
-    /// Recompute summed power and carrier sense at every node after the air changed.
+    /// Re-evaluate carrier sense at every node after the air changed (the summed
+    /// powers `total_mw` are kept up to date by the caller).
     fn update_sensing(&mut self, now: SimTime) {
         let cca = self.sc.phy.cca_mw;
+        if self.air.is_empty() {
+            // Exact zero when nothing is on air: no rounding residue survives.
+            self.total_mw.iter_mut().for_each(|t| *t = 0.0);
+        }
         for j in 0..self.radios.len() {
-            let total: f64 = self.air.iter().map(|f| f.links[j].mw).sum();
-            let r = &mut self.radios[j];
-            r.total_mw = total;
-            let busy = r.transmitting.is_some() || total >= cca;
-            if busy != r.busy {
+            let busy = self.total_mw[j] >= cca || self.radios[j].transmitting.is_some();
+            if busy != self.sensed[j] {
+                self.sensed[j] = busy;
+                let r = &mut self.radios[j];
                 r.busy = busy;
                 self.metrics.on_busy(j as NodeId, now, busy);
                 if busy {
@@ -422,26 +424,26 @@ impl ChannelEngine {
             let tx_seq = r.tx_seq;
             r.tx_seq += 1;
             let (xi, yi) = self.positions[i as usize];
-            let mut links = Vec::with_capacity(n);
+            let tx_mw = crate::phy::dbm_to_mw(p.req.tx_power_dbm);
+            let mut links = self.link_pool.pop().unwrap_or_default();
+            links.clear();
+            links.reserve(n);
             for j in 0..n {
                 if j == i as usize {
-                    links.push(Link { mw: 0.0, dbm: f64::NEG_INFINITY, distance_m: 0.0, los: true, outcome: RxOutcome::Own });
+                    links.push(Link { mw: 0.0, distance_m: 0.0, los: true, outcome: RxOutcome::Own });
                     continue;
                 }
                 let (xj, yj) = self.positions[j];
-                let d = (xj - xi).hypot(yj - yi);
+                let (dx, dy) = (xj - xi, yj - yi);
+                let d = (dx * dx + dy * dy).sqrt();
                 let same = self.sc.propagation.model() == crate::config::LosModel::SameStreet
                     && self.sc.grid.same_street((xi, yi), (xj, yj));
                 let mut rng = link_rng(self.link_key, i, tx_seq, j as u32);
-                let draw = self.sc.propagation.draw(d, same, &mut rng);
-                let dbm = p.req.tx_power_dbm - draw.path_loss_db;
-                links.push(Link {
-                    mw: 10f64.powf(dbm * 0.1),
-                    dbm,
-                    distance_m: d,
-                    los: draw.los,
-                    outcome: RxOutcome::BelowSnr,
-                });
+                let (los, gain) = self.sc.propagation.draw_gain(d, same, &mut rng);
+                links.push(Link { mw: tx_mw * gain, distance_m: d, los, outcome: RxOutcome::BelowSnr });
+            }
+            for (t, l) in self.total_mw.iter_mut().zip(&links) {
+                *t += l.mw;
             }
             let end = t + airtime;
             self.air.push(OnAir { id, tx: i, req: p.req, start: t, end, links });
@@ -450,7 +452,7 @@ impl ChannelEngine {
             self.metrics.on_tx_start(i, &p.req.frame, t);
             self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
         }
-        let min_rx = self.sc.phy.min_rx_dbm;
+        let min_rx = crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm);
         let noise = self.sc.phy.noise_mw;
         for j in 0..n {
             let transmitting_new = batch.binary_search(&(j as NodeId)).is_ok();
@@ -465,7 +467,7 @@ impl ChannelEngine {
                 for f in &mut self.air[first_new..] {
                     if f.tx as usize != j {
                         let l = &mut f.links[j];
-                        l.outcome = if l.dbm < min_rx { RxOutcome::BelowSnr } else { RxOutcome::HalfDuplex };
+                        l.outcome = if l.mw < min_rx { RxOutcome::BelowSnr } else { RxOutcome::HalfDuplex };
                     }
                 }
                 continue;
@@ -475,14 +477,14 @@ impl ChannelEngine {
             let mut best: Option<(usize, f64)> = None;
             for (k, f) in self.air[first_new..].iter_mut().enumerate() {
                 let l = &mut f.links[j];
-                if l.dbm < min_rx {
+                if l.mw < min_rx {
                     l.outcome = RxOutcome::BelowSnr;
                 } else if already_tx {
                     l.outcome = RxOutcome::HalfDuplex;
                 } else {
                     l.outcome = RxOutcome::SinrCollision;
-                    if r.lock.is_none() && best.is_none_or(|(_, b)| l.dbm > b) {
-                        best = Some((k, l.dbm));
+                    if r.lock.is_none() && best.is_none_or(|(_, b)| l.mw > b) {
+                        best = Some((k, l.mw));
                     }
                 }
             }
@@ -512,10 +514,14 @@ impl ChannelEngine {
     fn end_frame(&mut self, id: u64, t: SimTime) {
         let Some(pos) = self.air.iter().position(|f| f.id == id) else { return };
         let f = self.air.remove(pos);
+        for (t, l) in self.total_mw.iter_mut().zip(&f.links) {
+            *t -= l.mw;
+        }
         let tx = f.tx as usize;
         self.radios[tx].transmitting = None;
         self.out.push((f.tx, Downlink::TxEnded { req_id: f.req.req_id, t }));
         let th = self.sc.phy.sinr_threshold_lin;
+        let noise = self.sc.phy.noise_mw;
         for (j, l) in f.links.iter().enumerate() {
             if j == tx {
                 continue;
@@ -528,7 +534,14 @@ impl ChannelEngine {
                     Some((fid, s)) if fid == id => {
                         r.lock = None;
                         sinr_lin = s;
-                        outcome = if s >= th { RxOutcome::Decoded } else { RxOutcome::SinrCollision };
+                        outcome = if s >= th {
+                            RxOutcome::Decoded
+                        } else if l.mw < th * noise {
+                            // Too weak even without interference: not a collision.
+                            RxOutcome::BelowSnr
+                        } else {
+                            RxOutcome::SinrCollision
+                        };
                     }
                     _ => outcome = RxOutcome::HalfDuplex,
                 }
@@ -540,7 +553,7 @@ impl ChannelEngine {
                     Downlink::Rx(RxInfo {
                         t,
                         frame: f.req.frame,
-                        rx_power_dbm: l.dbm,
+                        rx_power_dbm: mw_to_dbm(l.mw),
                         sinr_db: mw_to_dbm(sinr_lin),
                         distance_m: l.distance_m,
                         los: l.los,
@@ -549,6 +562,7 @@ impl ChannelEngine {
             }
         }
         let _ = f.end;
+        self.link_pool.push(f.links);
     }
 
     /// Close the run at `end`: frames still on air are not counted as receptions.
@@ -557,4 +571,3 @@ impl ChannelEngine {
         self.metrics.finish(end);
     }
 }
-

@@ -42,11 +42,7 @@ pub enum ConfigError {
 }
 
 fn range_err(key: &str, value: impl std::fmt::Display, allowed: impl Into<String>) -> ConfigError {
-    ConfigError::Range {
-        key: key.to_string(),
-        value: value.to_string(),
-        allowed: allowed.into(),
-    }
+    ConfigError::Range { key: key.to_string(), value: value.to_string(), allowed: allowed.into() }
 }
 
 /// The whole scenario.
@@ -379,13 +375,7 @@ impl Default for RsuConfig {
 
 impl Default for Mechanisms {
     fn default() -> Self {
-        Mechanisms {
-            adaptive_cw: true,
-            retransmissions: true,
-            rsu_relaying: true,
-            rate_game: true,
-            power_game: true,
-        }
+        Mechanisms { adaptive_cw: true, retransmissions: true, rsu_relaying: true, rate_game: true, power_game: true }
     }
 }
 
@@ -509,20 +499,14 @@ impl Config {
         serde_path_to_error::deserialize(de).map_err(|e| {
             let key = e.path().to_string();
             let inner = e.into_inner();
-            ConfigError::Parse {
-                origin: origin.to_string(),
-                key,
-                message: inner.message().trim().to_string(),
-            }
+            ConfigError::Parse { origin: origin.to_string(), key, message: inner.message().trim().to_string() }
         })
     }
 
     /// Read and parse a TOML file (not yet validated).
     pub fn from_file(path: &Path) -> Result<Config, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| ConfigError::Io { path: path.display().to_string(), source })?;
         Config::from_toml_str(&text, &path.display().to_string())
     }
 

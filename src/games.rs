@@ -31,13 +31,7 @@ pub struct PaperRateGame {
 impl PaperRateGame {
     /// From the config.
     pub fn new(c: &RateGameConfig) -> PaperRateGame {
-        PaperRateGame {
-            rates_hz: c.rates_hz.clone(),
-            w_f: c.w_f,
-            w_c: c.w_c,
-            n_scale: c.n_scale,
-            exponent: c.exponent,
-        }
+        PaperRateGame { rates_hz: c.rates_hz.clone(), w_f: c.w_f, w_c: c.w_c, n_scale: c.n_scale, exponent: c.exponent }
     }
     /// U(R) at density `n_est`.
     pub fn utility(&self, rate_hz: f64, n_est: u32) -> f64 {

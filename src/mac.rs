@@ -66,10 +66,7 @@ impl DensityEstimator {
     }
     /// N_est at `t`: senders heard in (t − window, t].
     pub fn count(&self, t: SimTime) -> u32 {
-        self.last_heard
-            .iter()
-            .filter(|h| matches!(h, Some(h) if *h <= t && t.0 - h.0 < self.window.0))
-            .count() as u32
+        self.last_heard.iter().filter(|h| matches!(h, Some(h) if *h <= t && t.0 - h.0 < self.window.0)).count() as u32
     }
 }
 

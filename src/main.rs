@@ -12,7 +12,11 @@ use v2x_emu::output::{write_outputs, Summary};
 use v2x_emu::scenario::Scenario;
 
 #[derive(Parser)]
-#[command(name = "v2x-emu", version, about = "V2X network emulator: adaptive CSMA/CA beacon MAC with games, over a shared 5.9 GHz channel")]
+#[command(
+    name = "v2x-emu",
+    version,
+    about = "V2X network emulator: adaptive CSMA/CA beacon MAC with games, over a shared 5.9 GHz channel"
+)]
 struct Cli {
     #[command(subcommand)]
     cmd: Cmd,
@@ -148,8 +152,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let b = indicatif::ProgressBar::new((config.duration_s * 1000.0) as u64);
         b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} ms simulated  [{elapsed_precise}, eta {eta}]")
-                .expect("valid template"),
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} ms simulated  [{elapsed_precise}, eta {eta}]",
+            )
+            .expect("valid template"),
         );
         b
     });
@@ -195,15 +201,7 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             frames = res.metrics.frames.transmitted;
         }
         let links = frames as f64 * (sc.nodes() as f64 - 1.0);
-        println!(
-            "{:>8} {:>8} {:>10.3} {:>12.1} {:>14} {:>14.3e}",
-            v,
-            r,
-            best,
-            a.duration / best,
-            frames,
-            links / best
-        );
+        println!("{:>8} {:>8} {:>10.3} {:>12.1} {:>14} {:>14.3e}", v, r, best, a.duration / best, frames, links / best);
     }
     Ok(())
 }

@@ -16,7 +16,8 @@ use serde::Serialize;
 pub enum RxOutcome {
     /// The transmitter itself.
     Own,
-    /// Received power below the SNR threshold.
+    /// Too weak: below the SNR threshold, or below the SINR threshold even without
+    /// interference.
     BelowSnr,
     /// The receiver was transmitting during part of the frame.
     HalfDuplex,
@@ -124,7 +125,7 @@ struct BusyMeter {
 /// Reception outcomes over all (frame, receiver) pairs.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct DropCauses {
-    /// Received power below the SNR threshold.
+    /// Too weak: below the SNR threshold, or below the SINR threshold on noise alone.
     pub below_snr: u64,
     /// SINR below threshold (collision).
     pub sinr_collision: u64,

@@ -218,7 +218,8 @@ impl Manhattan {
         let next_k = if d > 0.0 { q.floor() + 1.0 } else { q.ceil() - 1.0 };
         let target = next_k * sp;
         let half = g.half_chord(c);
-        let (target, is_int) = if target.abs() <= half && g.inside(target, c) { (target, true) } else { (d * half, false) };
+        let (target, is_int) =
+            if target.abs() <= half && g.inside(target, c) { (target, true) } else { (d * half, false) };
         let dist = (target - s).abs();
         let dt = SimDuration::from_secs_f64(dist / self.speed_mps).max(SimDuration(1));
         self.next_t = self.t0 + dt;
@@ -237,9 +238,8 @@ impl Manhattan {
             let right = (d.1, -d.0);
             let options = [straight, left, right];
             let g = &p.grid;
-            let stays = |o: (i8, i8)| {
-                g.inside(self.pos.0 + o.0 as f64 * g.spacing_m, self.pos.1 + o.1 as f64 * g.spacing_m)
-            };
+            let stays =
+                |o: (i8, i8)| g.inside(self.pos.0 + o.0 as f64 * g.spacing_m, self.pos.1 + o.1 as f64 * g.spacing_m);
             let u: f64 = self.rng.random();
             self.dir = match p.boundary {
                 BoundaryRule::Reflect => {
@@ -251,8 +251,7 @@ impl Manhattan {
                     }
                 }
                 BoundaryRule::Redraw => {
-                    let w: Vec<f64> =
-                        (0..3).map(|i| if stays(options[i]) { p.p_turn[i] } else { 0.0 }).collect();
+                    let w: Vec<f64> = (0..3).map(|i| if stays(options[i]) { p.p_turn[i] } else { 0.0 }).collect();
                     if w.iter().sum::<f64>() > 0.0 {
                         options[pick_index(&w, u)]
                     } else {

@@ -6,9 +6,7 @@
 use crate::games::{FixedRate, PaperRateGame, RatePolicy};
 use crate::mac::{doubled_cw, DensityEstimator};
 use crate::mobility::{Kinematics, Manhattan};
-use crate::protocol::{
-    Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Ready, TxRequest, Uplink,
-};
+use crate::protocol::{Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Ready, TxRequest, Uplink};
 use crate::rng::{node_rng, Stream};
 use crate::scenario::Scenario;
 use crate::time::{SimDuration, SimTime};
@@ -20,7 +18,7 @@ use std::sync::Arc;
 /// Where a vehicle's motion comes from.
 #[derive(Debug, Clone)]
 enum Motion {
-    Manhattan(Manhattan),
+    Manhattan(Box<Manhattan>),
     Static,
 }
 
@@ -99,7 +97,7 @@ impl Vehicle {
             None => {
                 let m = Manhattan::place(&sc.manhattan, node_rng(sc.seed, Stream::Mobility, id));
                 let k = m.kinematics();
-                (Motion::Manhattan(m), k)
+                (Motion::Manhattan(Box::new(m)), k)
             }
         };
         let policy = if sc.mech.rate_game {

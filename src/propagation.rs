@@ -98,6 +98,34 @@ impl Propagation {
     }
 }
 
+impl Propagation {
+    /// The same draw as [`Propagation::draw`] (same stream use, same result up to
+    /// rounding), returned as a linear gain 10^(−PL/10): one `ln` and one `exp`,
+    /// for the channel's hot path.
+    #[inline]
+    pub fn draw_gain<R: Rng>(&self, distance_m: f64, same_street: bool, rng: &mut R) -> (bool, f64) {
+        const L: f64 = std::f64::consts::LN_10 / 10.0;
+        let los = match self.model {
+            LosModel::Tr37885 => {
+                let p = if distance_m * self.b_per_m <= self.a.ln() { 1.0 } else { self.p_los(distance_m) };
+                let u: f64 = rng.random();
+                u < p
+            }
+            LosModel::AlwaysLos => true,
+            LosModel::AlwaysNlos => false,
+            LosModel::SameStreet => same_street,
+        };
+        let s = if los { self.los } else { self.nlos };
+        let d = distance_m.max(self.d0_m);
+        let mut exponent = -self.pl_d0_db * L - s.exponent * (d / self.d0_m).ln();
+        if s.sigma_db > 0.0 {
+            let z: f64 = rng.sample(StandardNormal);
+            exponent -= s.sigma_db * z * L;
+        }
+        (los, exponent.exp())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -123,6 +151,17 @@ mod tests {
         let cca_nlos = p.range_for_loss_m(20.0 + 85.0, false);
         assert!((cca_los - 1_000.0).abs() < 20.0, "LOS CCA range {cca_los}");
         assert!((cca_nlos - 193.0).abs() < 2.0, "NLOS CCA range {cca_nlos}");
+    }
+
+    #[test]
+    fn gain_matches_path_loss() {
+        let p = prop();
+        for (i, d) in [0.5, 3.0, 10.0, 77.0, 250.0, 999.0].into_iter().enumerate() {
+            let a = p.draw(d, false, &mut rand_pcg::Pcg64Mcg::new(i as u128 + 1));
+            let (los, g) = p.draw_gain(d, false, &mut rand_pcg::Pcg64Mcg::new(i as u128 + 1));
+            assert_eq!(a.los, los);
+            assert!((-10.0 * g.log10() - a.path_loss_db).abs() < 1e-9, "{d}");
+        }
     }
 
     #[test]

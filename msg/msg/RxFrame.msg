@@ -1,0 +1,15 @@
+# A decoded frame at one receiver (/v2x/<node>/rx). Only decoded frames are delivered.
+
+# Simulated instant of the end of the frame (decode).
+builtin_interfaces/Time stamp
+# Receiver node id.
+uint32 receiver
+Frame frame
+# Received power [dBm].
+float64 rx_power_dbm
+# Minimum SINR over the frame [dB].
+float64 sinr_db
+# Transmitter-receiver distance at the start of the frame [m].
+float64 distance_m
+# Line of sight on this link for this frame.
+bool los

@@ -1,0 +1,338 @@
+//! Scenario tests of the channel engine on a deterministic channel: static positions,
+//! no shadowing, a fixed LOS state. Frames are injected with chosen backoffs, as a
+//! node's upper MAC would, and the outcome is checked against the model's rules.
+
+use std::sync::Arc;
+use v2x_emu::channel::ChannelEngine;
+use v2x_emu::config::Config;
+use v2x_emu::mobility::Kinematics;
+use v2x_emu::phy::{dbm_to_mw, mw_to_dbm};
+use v2x_emu::propagation::Propagation;
+use v2x_emu::protocol::{Downlink, Frame, FrameKind, NodeId, TxRequest, Uplink};
+use v2x_emu::scenario::Scenario;
+use v2x_emu::time::{SimDuration, SimTime};
+
+/// A deterministic NLOS channel with static vehicles at the given positions.
+fn scenario(positions: &[(f64, f64)], los: &str) -> Arc<Scenario> {
+    scenario_with(positions, los, "")
+}
+
+fn scenario_with(positions: &[(f64, f64)], los: &str, extra: &str) -> Arc<Scenario> {
+    let ps: Vec<String> = positions.iter().map(|(x, y)| format!("[{x}, {y}]")).collect();
+    let text = format!(
+        r#"
+        [area]
+        radius_m = 2000.0
+        [vehicles]
+        count = {}
+        mobility = "static"
+        positions = [{}]
+        [rsus]
+        count = 0
+        [propagation]
+        los_model = "{los}"
+        los_sigma_db = 0.0
+        nlos_sigma_db = 0.0
+        {extra}
+        "#,
+        positions.len(),
+        ps.join(", ")
+    );
+    let c = Config::from_toml_str(&text, "test").unwrap();
+    Arc::new(Scenario::new(&c).unwrap())
+}
+
+struct Harness {
+    ch: ChannelEngine,
+    log: Vec<(NodeId, Downlink)>,
+    next_req: u64,
+}
+
+impl Harness {
+    fn new(sc: Arc<Scenario>) -> Harness {
+        let mut ch = ChannelEngine::new(sc.clone());
+        for id in 0..sc.nodes() {
+            let (x, y) = sc.static_positions.as_ref().unwrap()[id as usize];
+            ch.handle_uplink(id, Uplink::Kinematics(Kinematics::fixed(x, y))).unwrap();
+        }
+        Harness { ch, log: Vec::new(), next_req: 0 }
+    }
+
+    /// Advance to `t` (processing every event before it) and submit a frame from `node`.
+    fn submit_at(&mut self, t: SimTime, node: NodeId, backoff_slots: u32) -> u64 {
+        self.run_until(t);
+        self.log.extend(self.ch.advance(t));
+        let req_id = self.next_req;
+        self.next_req += 1;
+        let frame = Frame {
+            sender: node,
+            kind: FrameKind::Beacon,
+            origin: node,
+            msg_id: req_id as u32,
+            gen_time: t,
+            attempt: 0,
+            x_m: 0.0,
+            y_m: 0.0,
+            speed_mps: 0.0,
+            heading_rad: 0.0,
+        };
+        let req = TxRequest { req_id, frame, tx_power_dbm: 20.0, aifs: SimDuration::from_micros(52), backoff_slots };
+        self.ch.handle_uplink(node, Uplink::Tx(req)).unwrap();
+        req_id
+    }
+
+    fn run_until(&mut self, t: SimTime) {
+        while let Some(next) = self.ch.next_event_time() {
+            if next >= t {
+                break;
+            }
+            self.log.extend(self.ch.advance(next));
+        }
+    }
+
+    fn run_all(&mut self) {
+        self.run_until(SimTime::MAX);
+    }
+
+    fn started(&self, req: u64) -> Option<SimTime> {
+        self.log.iter().find_map(|(_, d)| match d {
+            Downlink::TxStarted { req_id, t } if *req_id == req => Some(*t),
+            _ => None,
+        })
+    }
+
+    /// Whether `rx` decoded the frame of request `req` (msg_id = req id here).
+    fn decoded(&self, rx: NodeId, req: u64) -> bool {
+        self.log.iter().any(|(n, d)| matches!(d, Downlink::Rx(i) if *n == rx && i.frame.msg_id == req as u32))
+    }
+}
+
+fn t_us(us: u64) -> SimTime {
+    SimTime(us * 1000)
+}
+
+fn prop() -> Propagation {
+    Propagation::new(&Config::default().propagation)
+}
+
+#[test]
+fn snr_threshold_decides_an_isolated_link() {
+    // NLOS, 20 dBm: SNR = 3.3 dB at ~1260.8 m. With the SINR threshold below the SNR
+    // threshold, the SNR decides an isolated link.
+    for (d, expect) in [(1255.0, true), (1266.0, false)] {
+        let sc = scenario_with(&[(-d / 2.0, 0.0), (d / 2.0, 0.0)], "always-nlos", "[phy]\nsinr_threshold_db = 3.0");
+        let min_rx = sc.phy.min_rx_dbm;
+        let p_rx = 20.0 - prop().mean_path_loss_db(d, false);
+        assert_eq!(p_rx >= min_rx, expect, "setup: {p_rx} vs {min_rx}");
+        let mut h = Harness::new(sc);
+        let r = h.submit_at(t_us(1000), 0, 3);
+        h.run_all();
+        assert_eq!(h.decoded(1, r), expect, "distance {d} m");
+        let m = &h.ch.metrics;
+        assert_eq!(m.frames.decoded, expect as u64);
+        assert_eq!(m.causes.below_snr, !expect as u64);
+        // Reported values at the receiver.
+        if expect {
+            let rx = h.log.iter().find_map(|(_, d)| if let Downlink::Rx(i) = d { Some(*i) } else { None }).unwrap();
+            assert!((rx.rx_power_dbm - p_rx).abs() < 1e-9);
+            assert!((rx.distance_m - d).abs() < 1e-9);
+            assert!(!rx.los);
+            assert!((rx.sinr_db - (p_rx - sc_noise())).abs() < 1e-9, "SINR without interference is the SNR");
+        }
+    }
+}
+
+#[test]
+fn without_interference_the_sinr_is_the_snr_and_the_higher_threshold_decides() {
+    // Default thresholds: SNR 3.3 dB, SINR 5.0 dB. An isolated NLOS link therefore
+    // decodes up to SNR 5.0 dB (~1078 m), not 3.3 dB (~1261 m).
+    let p = prop();
+    let d5 = p.range_for_loss_m(20.0 - (sc_noise() + 5.0), false);
+    assert!((d5 - 1078.0).abs() < 2.0, "{d5}");
+    for (d, expect) in [(d5 - 3.0, true), (d5 + 3.0, false), (1200.0, false)] {
+        let sc = scenario(&[(-d / 2.0, 0.0), (d / 2.0, 0.0)], "always-nlos");
+        let mut h = Harness::new(sc);
+        let r = h.submit_at(t_us(1000), 0, 3);
+        h.run_all();
+        assert_eq!(h.decoded(1, r), expect, "distance {d} m");
+        // Too weak even without interference is not a collision.
+        assert_eq!(h.ch.metrics.causes.below_snr, !expect as u64);
+        assert_eq!(h.ch.metrics.causes.sinr_collision, 0);
+    }
+}
+
+fn sc_noise() -> f64 {
+    v2x_emu::phy::Phy::new(&Config::default().phy).noise_floor_dbm
+}
+
+/// Receiver B at the origin, wanted sender A at 100 m, interferer C placed so that the
+/// SINR of A at B is `target_db`; C starts 100 µs after A (hidden from A: NLOS > 193 m).
+fn sinr_case(target_db: f64) -> (bool, f64) {
+    let p = prop();
+    let pa = 20.0 - p.mean_path_loss_db(100.0, false);
+    let noise = dbm_to_mw(sc_noise());
+    // P_C = P_A / 10^(target/10) − N  [mW]
+    let pc_mw = dbm_to_mw(pa) / 10f64.powf(target_db / 10.0) - noise;
+    let pc = mw_to_dbm(pc_mw);
+    let dc = p.range_for_loss_m(20.0 - pc, false);
+    let sc = scenario(&[(-100.0, 0.0), (0.0, 0.0), (dc, 0.0)], "always-nlos");
+    let mut h = Harness::new(sc);
+    let a = h.submit_at(t_us(1000), 0, 0);
+    let ta = h.ch.next_event_time().unwrap();
+    // C submits so that it starts ~100 µs into A's frame.
+    let c = h.submit_at(ta + SimDuration::from_micros(40), 2, 0);
+    h.run_all();
+    let tc = h.started(c).unwrap();
+    assert!(tc > h.started(a).unwrap() && tc < h.started(a).unwrap() + SimDuration::from_micros(420), "overlap");
+    let sinr = h.log.iter().find_map(|(n, d)| match d {
+        Downlink::Rx(i) if *n == 1 && i.frame.sender == 0 => Some(i.sinr_db),
+        _ => None,
+    });
+    (h.decoded(1, a), sinr.unwrap_or(f64::NAN))
+}
+
+#[test]
+fn sinr_threshold_decides_under_interference_minimum_over_the_frame() {
+    let (ok, sinr) = sinr_case(5.05);
+    assert!(ok, "SINR 5.05 dB clears 5.0 dB");
+    assert!((sinr - 5.05).abs() < 1e-6, "reported minimum SINR {sinr}");
+    let (ok, _) = sinr_case(4.95);
+    assert!(!ok, "SINR 4.95 dB does not clear 5.0 dB");
+}
+
+#[test]
+fn two_frames_starting_in_the_same_slot_collide() {
+    // A and C 40 m apart (they sense each other), B between them.
+    let sc = scenario(&[(-20.0, 0.0), (0.0, 0.0), (20.0, 0.0)], "always-los");
+    let mut h = Harness::new(sc.clone());
+    let a = h.submit_at(t_us(1000), 0, 4);
+    let c = h.ch.handle_uplink(2, {
+        let mut req = TxRequest {
+            req_id: 99,
+            frame: Frame {
+                sender: 2,
+                kind: FrameKind::Beacon,
+                origin: 2,
+                msg_id: 99,
+                gen_time: t_us(1000),
+                attempt: 0,
+                x_m: 0.0,
+                y_m: 0.0,
+                speed_mps: 0.0,
+                heading_rad: 0.0,
+            },
+            tx_power_dbm: 20.0,
+            aifs: sc.aifs,
+            backoff_slots: 4,
+        };
+        req.frame.sender = 2;
+        Uplink::Tx(req)
+    });
+    c.unwrap();
+    h.run_all();
+    assert_eq!(h.started(a), h.started(99), "same slot, same start");
+    assert!(!h.decoded(1, a) && !h.decoded(1, 99), "both lost at the middle receiver");
+    assert!(!h.decoded(2, a) && !h.decoded(0, 99), "half duplex at the senders");
+    assert_eq!(h.ch.metrics.causes.sinr_collision, 2);
+    assert_eq!(h.ch.metrics.causes.half_duplex, 2);
+}
+
+#[test]
+fn carrier_sense_defers_a_second_sender() {
+    let sc = scenario(&[(-20.0, 0.0), (0.0, 0.0), (20.0, 0.0)], "always-los");
+    let mut h = Harness::new(sc.clone());
+    let a = h.submit_at(t_us(1000), 0, 2);
+    let c = h.submit_at(t_us(1000), 2, 7);
+    h.run_all();
+    let (ta, tc) = (h.started(a).unwrap(), h.started(c).unwrap());
+    let slot = sc.slot;
+    // Both count from the same boundary; A fires after 2 slots, C froze with 5 left,
+    // and resumes AIFS after A's frame ends.
+    let a_end = ta + sc.phy.airtime;
+    assert_eq!(tc, a_end + sc.aifs + SimDuration(5 * slot.as_nanos()), "deferred by carrier sense");
+    assert!(h.decoded(1, a) && h.decoded(1, c), "no collision");
+    assert!(h.decoded(2, a) && h.decoded(0, c));
+}
+
+#[test]
+fn hidden_terminal_collides() {
+    // A and C 400 m apart, NLOS: each below the -85 dBm CCA threshold at the other,
+    // but both far above the SNR threshold at B in the middle.
+    let sc = scenario(&[(-200.0, 0.0), (0.0, 0.0), (200.0, 0.0)], "always-nlos");
+    let p_at_other = 20.0 - prop().mean_path_loss_db(400.0, false);
+    assert!(p_at_other < -85.0, "hidden: {p_at_other}");
+    let mut h = Harness::new(sc);
+    let a = h.submit_at(t_us(1000), 0, 0);
+    let ta = h.ch.next_event_time().unwrap();
+    let c = h.submit_at(ta + SimDuration::from_micros(100), 2, 0);
+    h.run_all();
+    assert!(h.started(c).unwrap() < h.started(a).unwrap() + SimDuration::from_micros(420), "C did not defer");
+    assert!(!h.decoded(1, a) && !h.decoded(1, c), "collision at B");
+    // The same pair, far from B? No: alone, B decodes A.
+    let sc = scenario(&[(-200.0, 0.0), (0.0, 0.0), (200.0, 0.0)], "always-nlos");
+    let mut h = Harness::new(sc);
+    let a = h.submit_at(t_us(1000), 0, 0);
+    h.run_all();
+    assert!(h.decoded(1, a));
+}
+
+#[test]
+fn a_transmitting_node_misses_what_it_would_decode() {
+    // B is 500 m from A (NLOS): decodable (SNR ~13 dB) but below CCA, so B's own
+    // countdown goes on while A is on air.
+    let sc = scenario(&[(-500.0, 0.0), (0.0, 0.0)], "always-nlos");
+    let mut h = Harness::new(sc.clone());
+    let a = h.submit_at(t_us(1000), 0, 0);
+    let ta = h.ch.next_event_time().unwrap();
+    let b = h.submit_at(ta + SimDuration::from_micros(100), 1, 0);
+    h.run_all();
+    assert!(h.started(b).unwrap() < h.started(a).unwrap() + sc.phy.airtime);
+    assert!(!h.decoded(1, a), "half duplex");
+    assert!(!h.decoded(0, b), "and A was transmitting when B started");
+    assert_eq!(h.ch.metrics.causes.half_duplex, 2);
+    // Without B's transmission, B decodes A.
+    let mut h = Harness::new(sc);
+    let a = h.submit_at(t_us(1000), 0, 0);
+    h.run_all();
+    assert!(h.decoded(1, a));
+}
+
+#[test]
+fn request_starts_on_a_slot_boundary_after_aifs() {
+    let sc = scenario(&[(0.0, 0.0), (10.0, 0.0)], "always-los");
+    let mut h = Harness::new(sc.clone());
+    // Idle since 0: boundaries at 52 µs + k·10 µs. A request at 1000 µs with 3 slots
+    // starts counting at the first boundary after 1000 µs (1002 µs) and fires 30 µs later.
+    let a = h.submit_at(t_us(1000), 0, 3);
+    h.run_all();
+    assert_eq!(h.started(a), Some(t_us(1032)));
+}
+
+#[test]
+fn unknown_node_and_out_of_range_fields_are_refused() {
+    let sc = scenario(&[(0.0, 0.0), (10.0, 0.0)], "always-los");
+    let mut ch = ChannelEngine::new(sc);
+    let e = ch.handle_uplink(7, Uplink::Kinematics(Kinematics::fixed(0.0, 0.0))).unwrap_err();
+    assert!(e.to_string().contains("unknown node id 7"), "{e}");
+    let e = ch.handle_uplink(0, Uplink::Kinematics(Kinematics::fixed(1e9, 0.0))).unwrap_err();
+    assert!(e.to_string().contains("position"), "{e}");
+    let frame = Frame {
+        sender: 1,
+        kind: FrameKind::Beacon,
+        origin: 1,
+        msg_id: 0,
+        gen_time: SimTime::ZERO,
+        attempt: 0,
+        x_m: 0.0,
+        y_m: 0.0,
+        speed_mps: 0.0,
+        heading_rad: 0.0,
+    };
+    let req = TxRequest { req_id: 0, frame, tx_power_dbm: 20.0, aifs: SimDuration::from_micros(52), backoff_slots: 3 };
+    let e = ch.handle_uplink(0, Uplink::Tx(req)).unwrap_err();
+    assert!(e.to_string().contains("frame.sender"), "{e}");
+    let e = ch.handle_uplink(1, Uplink::Tx(TxRequest { tx_power_dbm: f64::NAN, ..req })).unwrap_err();
+    assert!(e.to_string().contains("tx_power_dbm"), "{e}");
+    assert_eq!(ch.stats.rejected_uplinks, 4);
+    assert_eq!(ch.next_event_time(), None, "nothing was scheduled");
+}

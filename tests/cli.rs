@@ -1,0 +1,145 @@
+//! The `v2x-emu` binary, black box: outputs, determinism, config errors.
+
+use std::path::Path;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_v2x-emu"))
+}
+
+fn run_to(dir: &Path, args: &[&str]) -> serde_json::Value {
+    let out = bin().arg("run").args(args).arg("--out").arg(dir).arg("--quiet").output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+fn without_wall_time(mut v: serde_json::Value) -> serde_json::Value {
+    v.as_object_mut().unwrap().remove("wall_time_s");
+    v
+}
+
+#[test]
+fn same_seed_same_summary_byte_for_byte_and_other_seeds_differ() {
+    let d = tempfile::tempdir().unwrap();
+    let args = ["--transport", "direct", "--vehicles", "30", "--duration", "8", "--seed", "7"];
+    let a = run_to(&d.path().join("a"), &args);
+    let b = run_to(&d.path().join("b"), &args);
+    let strip = |p: &Path| {
+        std::fs::read_to_string(p.join("summary.json"))
+            .unwrap()
+            .lines()
+            .filter(|l| !l.contains("\"wall_time_s\""))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(strip(&d.path().join("a")), strip(&d.path().join("b")), "byte-identical but wall time");
+    for f in ["delay_cdf.csv", "prr_distance.csv", "timeseries.csv"] {
+        assert_eq!(
+            std::fs::read(d.path().join("a").join(f)).unwrap(),
+            std::fs::read(d.path().join("b").join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    assert_eq!(without_wall_time(a.clone()), without_wall_time(b));
+    let c = run_to(&d.path().join("c"), &["--vehicles", "30", "--duration", "8", "--seed", "8"]);
+    assert_ne!(a["blr"], c["blr"]);
+    assert_ne!(a["frames"], c["frames"]);
+}
+
+#[test]
+fn default_run_writes_every_summary_field_and_the_csvs() {
+    let d = tempfile::tempdir().unwrap();
+    let s = run_to(d.path(), &["--transport", "direct", "--vehicles", "80", "--seed", "1", "--duration", "5"]);
+    for k in [
+        "vehicles",
+        "rsus",
+        "radius_m",
+        "duration_s",
+        "seed",
+        "transport",
+        "blr",
+        "delay_s",
+        "frames",
+        "cbr_mean",
+        "mean_beacon_rate_hz",
+        "wall_time_s",
+        "drop_causes",
+        "pairs",
+    ] {
+        assert!(s.get(k).is_some(), "summary.json lacks {k}");
+    }
+    for k in ["mean", "p50", "p85", "p95", "p99"] {
+        assert!(s["delay_s"][k].as_f64().unwrap() > 0.0, "delay {k}");
+    }
+    for k in ["transmitted", "decoded", "collisions"] {
+        assert!(s["frames"][k].as_u64().is_some(), "frames.{k}");
+    }
+    assert_eq!(s["vehicles"], 80);
+    assert_eq!(s["rsus"], 4);
+    assert_eq!(s["radius_m"], 250.0);
+    assert_eq!(s["transport"], "direct");
+    let blr = s["blr"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&blr));
+    let p = &s["pairs"];
+    assert_eq!(p["intended"].as_u64().unwrap(), p["delivered"].as_u64().unwrap() + p["lost"].as_u64().unwrap());
+    assert!((blr - p["lost"].as_f64().unwrap() / p["intended"].as_f64().unwrap()).abs() < 1e-12);
+
+    let head = |f: &str| std::fs::read_to_string(d.path().join(f)).unwrap().lines().next().unwrap().to_string();
+    assert_eq!(head("delay_cdf.csv"), "delay_s,cdf");
+    assert_eq!(head("prr_distance.csv"), "distance_from_m,distance_to_m,attempts,received,prr");
+    assert_eq!(head("timeseries.csv"), "t_s,node,kind,n_est,cw,beacon_rate_hz,tx_power_dbm,queue_len,dropped,cbr");
+    let ts = std::fs::read_to_string(d.path().join("timeseries.csv")).unwrap();
+    // 84 nodes, every 100 ms over 5 s.
+    assert_eq!(ts.lines().count() - 1, 84 * 50);
+    assert!(ts.contains(",veh_79,vehicle,") && ts.contains(",rsu_3,rsu,"));
+    let cdf = std::fs::read_to_string(d.path().join("delay_cdf.csv")).unwrap();
+    let last: f64 = cdf.lines().last().unwrap().split(',').nth(1).unwrap().parse().unwrap();
+    assert!((last - 1.0).abs() < 1e-12, "CDF reaches 1 at the deadline");
+}
+
+fn run_err(args: &[&str]) -> String {
+    let out = bin().arg("run").args(args).arg("--quiet").output().unwrap();
+    assert!(!out.status.success(), "should fail: {args:?}");
+    let e = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(!e.contains("panicked"), "no panic: {e}");
+    e
+}
+
+#[test]
+fn bad_configs_are_rejected_with_the_key_and_range() {
+    let d = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = d.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let e = run_err(&["--config", &write("a.toml", "[mac]\nslot_time_us = 9\n")]);
+    assert!(e.contains("slot_time_us") && e.contains("slot_us"), "{e}");
+    let e = run_err(&["--config", &write("b.toml", "[vehicles]\ncount = \"many\"\n")]);
+    assert!(e.contains("vehicles.count"), "{e}");
+    let e = run_err(&["--config", &write("c.toml", "[propagation]\nnlos_sigma_db = -1\n")]);
+    assert!(e.contains("propagation.nlos_sigma_db") && e.contains("[0, 30]"), "{e}");
+    let e = run_err(&["--config", &write("d.toml", "[propagation]\nlos_model = \"sometimes\"\n")]);
+    assert!(e.contains("propagation.los_model") && e.contains("tr37885"), "{e}");
+    let e = run_err(&["--config", &write("e.toml", "duration_s = 60\n[area\n")]);
+    assert!(e.contains("e.toml"), "{e}");
+    let e = run_err(&["--config", &d.path().join("missing.toml").to_string_lossy()]);
+    assert!(e.contains("missing.toml"), "{e}");
+    let e = run_err(&["--radius=-5"]);
+    assert!(e.contains("area.radius_m"), "{e}");
+    let e = run_err(&["--preset", "nope"]);
+    assert!(e.contains("paper-250m"), "{e}");
+}
+
+#[test]
+fn config_subcommand_prints_a_complete_file_that_round_trips() {
+    let out = bin().args(["config", "--preset", "baseline"]).output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let c = v2x_emu::config::Config::from_toml_str(&text, "printed").unwrap();
+    assert_eq!(c, v2x_emu::config::Config::preset("baseline").unwrap());
+    for key in ["[mechanisms]", "adaptive_cw = false", "sinr_threshold_db", "implicit_ack_timeout_ms"] {
+        assert!(text.contains(key), "{key}");
+    }
+}
