@@ -184,7 +184,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
 fn cmd_bench(a: BenchArgs) -> Result<()> {
     let cases = [(20u32, 250.0), (40, 250.0), (80, 250.0), (80, 1000.0)];
     println!("direct transport, single thread, {} s simulated per case, best of {}", a.duration, a.repeat);
-    println!("{:>8} {:>8} {:>10} {:>12} {:>14} {:>14}", "vehicles", "radius_m", "wall_s", "RTF", "frames", "links/s");
+    println!(
+        "{:>8} {:>8} {:>10} {:>12} {:>10} {:>12} {:>10} {:>12}",
+        "vehicles", "radius_m", "wall_s", "RTF", "frames", "links/s", "instants", "answer_inst"
+    );
     for (v, r) in cases {
         let mut c = Config::default();
         c.vehicles.count = v;
@@ -194,14 +197,27 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
         let sc = Arc::new(Scenario::new(&c)?);
         let mut best = f64::INFINITY;
         let mut frames = 0;
+        let mut steps = (0, 0);
         for _ in 0..a.repeat.max(1) {
             let t0 = Instant::now();
-            let res = direct::run(sc.clone(), |_| true);
+            let mut net = direct::DirectNetwork::new(sc.clone());
+            net.run_until_end(|_| true);
             best = best.min(t0.elapsed().as_secs_f64());
-            frames = res.metrics.frames.transmitted;
+            frames = net.channel.metrics.frames.transmitted;
+            steps = (net.steps, net.answer_steps);
         }
         let links = frames as f64 * (sc.nodes() as f64 - 1.0);
-        println!("{:>8} {:>8} {:>10.3} {:>12.1} {:>14} {:>14.3e}", v, r, best, a.duration / best, frames, links / best);
+        println!(
+            "{:>8} {:>8} {:>10.3} {:>12.1} {:>10} {:>12.3e} {:>10} {:>12}",
+            v,
+            r,
+            best,
+            a.duration / best,
+            frames,
+            links / best,
+            steps.0,
+            steps.1
+        );
     }
     Ok(())
 }

@@ -4,7 +4,7 @@
 use super::{RunResult, Transport};
 use crate::channel::ChannelEngine;
 use crate::node::Node;
-use crate::protocol::{NodeId, NodeMachine};
+use crate::protocol::{Downlink, NodeId, NodeMachine};
 use crate::scenario::Scenario;
 use crate::time::SimTime;
 use std::cmp::Reverse;
@@ -22,6 +22,11 @@ pub struct DirectNetwork {
     heap: BinaryHeap<Reverse<(SimTime, NodeId)>>,
     touched: Vec<bool>,
     touched_list: Vec<NodeId>,
+    /// Instants stepped.
+    pub steps: u64,
+    /// Instants at which some node had to answer (a timer, a `TxEnded`, or a
+    /// reception at a reactive node): the round trips a networked transport needs.
+    pub answer_steps: u64,
 }
 
 impl DirectNetwork {
@@ -37,6 +42,8 @@ impl DirectNetwork {
             heap: BinaryHeap::new(),
             touched: vec![false; n],
             touched_list: Vec::new(),
+            steps: 0,
+            answer_steps: 0,
         };
         for id in 0..n as NodeId {
             net.nodes[id as usize].start(SimTime::ZERO);
@@ -81,6 +88,12 @@ impl DirectNetwork {
     /// Run one instant `t` (the value of [`DirectNetwork::next_time`]).
     pub fn step(&mut self, t: SimTime) {
         let downs = self.channel.advance(t);
+        self.steps += 1;
+        let mut answer = downs.iter().any(|(id, d)| match d {
+            Downlink::TxEnded { .. } => true,
+            Downlink::Rx(_) => self.nodes[*id as usize].ready().reactive,
+            Downlink::TxStarted { .. } => false,
+        });
         for (id, d) in &downs {
             self.nodes[*id as usize].handle_downlink(d);
             self.touch(*id);
@@ -92,8 +105,10 @@ impl DirectNetwork {
             self.heap.pop();
             if self.wake[id as usize] == Some(nt) {
                 self.touch(id);
+                answer = true;
             }
         }
+        self.answer_steps += answer as u64;
         let mut list = std::mem::take(&mut self.touched_list);
         list.sort_unstable();
         for &id in &list {
