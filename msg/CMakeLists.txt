@@ -9,7 +9,14 @@ find_package(geometry_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Frame.msg"
   "msg/RxFrame.msg"
+  "msg/RxFrames.msg"
+  "msg/TxEvent.msg"
+  "msg/Downlink.msg"
+  "msg/Kinematics.msg"
+  "msg/TxRequest.msg"
+  "msg/Generated.msg"
   "msg/NodeState.msg"
+  "msg/Uplink.msg"
   "msg/ChannelStats.msg"
   DEPENDENCIES builtin_interfaces geometry_msgs
 )

@@ -1,5 +1,7 @@
-# A decoded frame at one receiver (/v2x/<node>/rx). Only decoded frames are delivered.
+# A decoded frame at one receiver. Only decoded frames are delivered.
 
+# Per-receiver delivery index, from 0, shared with TxEvent.index: the order of events.
+uint64 index
 # Simulated instant of the end of the frame (decode).
 builtin_interfaces/Time stamp
 # Receiver node id.

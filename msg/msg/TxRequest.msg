@@ -1,0 +1,12 @@
+# A transmit request: the frame and how to access the medium. Replaces a request of
+# the same node that is not yet on air.
+
+# Node-chosen id, echoed in TxEvent.
+uint64 req_id
+Frame frame
+# Transmit power [dBm].
+float64 tx_power_dbm
+# Arbitration inter-frame space [ns].
+uint64 aifs_ns
+# Backoff, counted down by the channel while the medium is idle [slots].
+uint32 backoff_slots

@@ -1,0 +1,3 @@
+//! The ROS 2 surface: message types and the DDS plumbing (names, QoS, participant).
+
+pub mod msgs;

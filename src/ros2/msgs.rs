@@ -1,0 +1,569 @@
+//! The `v2x_msgs` ROS 2 interface types, and the standard ones we use, as Rust types.
+//!
+//! Each type is declared once with [`ros_msg!`], which also records its field names
+//! and ROS types, derived from the Rust types themselves; a test compares them with
+//! `msg/msg/*.msg` and fails on any drift. The CDR layout follows from the field order.
+//!
+//! Conversions from wire types to protocol types validate every field: messages from
+//! DDS are untrusted.
+
+use crate::mobility::Kinematics as ProtoKinematics;
+use crate::protocol::{Frame as ProtoFrame, FrameKind, NodeState as ProtoState, RxInfo, TxRequest as ProtoTx};
+use crate::time::{SimDuration, SimTime};
+use ros2_client::Message;
+use serde::{Deserialize, Serialize};
+
+/// The ROS 2 type of a Rust field type, as written in a `.msg` file.
+pub trait RosType {
+    /// E.g. `uint32`, `builtin_interfaces/Time`, `v2x_msgs/Frame[]`.
+    fn ros_type() -> String;
+}
+
+macro_rules! prim {
+    ($($t:ty => $n:literal),*) => { $(impl RosType for $t { fn ros_type() -> String { $n.to_string() } })* };
+}
+prim!(u8 => "uint8", u16 => "uint16", u32 => "uint32", u64 => "uint64", i32 => "int32", i64 => "int64",
+      f32 => "float32", f64 => "float64", bool => "bool", String => "string");
+
+impl<T: RosType> RosType for Vec<T> {
+    fn ros_type() -> String {
+        format!("{}[]", T::ros_type())
+    }
+}
+
+/// Name and fields of a message type.
+#[derive(Debug, Clone)]
+pub struct MsgSpec {
+    /// Package, e.g. `v2x_msgs`.
+    pub package: &'static str,
+    /// Type name, e.g. `Frame`.
+    pub name: &'static str,
+    /// (field name, ROS type) in wire order.
+    pub fields: Vec<(&'static str, String)>,
+}
+
+/// Declare a message struct and its [`MsgSpec`].
+macro_rules! ros_msg {
+    ($(#[$m:meta])* $name:ident = $pkg:literal / $msg:literal { $( $(#[$fm:meta])* $field:ident : $ty:ty ),* $(,)? }) => {
+        $(#[$m])*
+        #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+        pub struct $name { $( $(#[$fm])* pub $field: $ty ),* }
+        impl Message for $name {}
+        impl RosType for $name {
+            fn ros_type() -> String { concat!($pkg, "/", $msg).to_string() }
+        }
+        impl $name {
+            /// The ROS package of this type.
+            pub const PACKAGE: &'static str = $pkg;
+            /// The ROS name of this type.
+            pub const NAME: &'static str = $msg;
+            /// Its name and fields.
+            pub fn spec() -> MsgSpec {
+                MsgSpec { package: $pkg, name: $msg, fields: vec![ $( (stringify!($field), <$ty as RosType>::ros_type()) ),* ] }
+            }
+        }
+    };
+}
+
+ros_msg! {
+    /// `builtin_interfaces/Time`: simulated time since the start of the run.
+    #[derive(Copy, Default, Eq, PartialOrd, Ord)]
+    Time = "builtin_interfaces" / "Time" {
+        /// Seconds.
+        sec: i32,
+        /// Nanoseconds within the second, < 1e9.
+        nanosec: u32,
+    }
+}
+
+ros_msg! {
+    /// `geometry_msgs/Point` [m].
+    #[derive(Copy, Default)]
+    Point = "geometry_msgs" / "Point" {
+        /// x [m].
+        x: f64,
+        /// y [m].
+        y: f64,
+        /// z [m].
+        z: f64,
+    }
+}
+
+ros_msg! {
+    /// `geometry_msgs/Vector3` (here a velocity [m/s]).
+    #[derive(Copy, Default)]
+    Vector3 = "geometry_msgs" / "Vector3" {
+        /// x.
+        x: f64,
+        /// y.
+        y: f64,
+        /// z.
+        z: f64,
+    }
+}
+
+ros_msg! {
+    /// `rosgraph_msgs/Clock`, published on `/clock`.
+    #[derive(Copy)]
+    Clock = "rosgraph_msgs" / "Clock" {
+        /// Simulated time.
+        clock: Time,
+    }
+}
+
+ros_msg! {
+    /// A frame on air.
+    Frame = "v2x_msgs" / "Frame" {
+        /// Transmitter node id.
+        sender: u32,
+        /// 0 beacon, 1 relay.
+        kind: u8,
+        /// Vehicle whose beacon this is.
+        origin: u32,
+        /// Beacon sequence number.
+        msg_id: u32,
+        /// Generation instant.
+        gen_time: Time,
+        /// Retransmission count.
+        attempt: u8,
+        /// Origin position at generation [m].
+        position: Point,
+        /// Origin speed at generation [m/s].
+        speed_mps: f64,
+        /// Origin heading at generation [rad].
+        heading_rad: f64,
+    }
+}
+
+ros_msg! {
+    /// A decoded frame at one receiver.
+    RxFrame = "v2x_msgs" / "RxFrame" {
+        /// Per-receiver delivery index (shared with `TxEvent.index`), from 0.
+        index: u64,
+        /// Decode instant (end of the frame).
+        stamp: Time,
+        /// Receiver node id.
+        receiver: u32,
+        /// The frame.
+        frame: Frame,
+        /// Received power [dBm].
+        rx_power_dbm: f64,
+        /// Minimum SINR over the frame [dB].
+        sinr_db: f64,
+        /// Distance at the start of the frame [m].
+        distance_m: f64,
+        /// Line of sight.
+        los: bool,
+    }
+}
+
+ros_msg! {
+    /// The frames a node decoded since the previous message (`/v2x/<node>/rx`).
+    RxFrames = "v2x_msgs" / "RxFrames" {
+        /// Instant of the latest frame.
+        stamp: Time,
+        /// Receiver node id.
+        receiver: u32,
+        /// Frames in decode order.
+        frames: Vec<RxFrame>,
+    }
+}
+
+ros_msg! {
+    /// A transmission of the node went on air or ended.
+    TxEvent = "v2x_msgs" / "TxEvent" {
+        /// Per-receiver delivery index (shared with `RxFrame.index`).
+        index: u64,
+        /// Instant.
+        stamp: Time,
+        /// The node's request id.
+        req_id: u64,
+        /// 0 started, 1 ended.
+        event: u8,
+    }
+}
+
+ros_msg! {
+    /// Channel → node: one step of the time protocol (`/v2x/<node>/downlink`).
+    Downlink = "v2x_msgs" / "Downlink" {
+        /// Addressee node id.
+        node: u32,
+        /// Step sequence number of this node, from 1.
+        seq: u64,
+        /// 0 start, 1 step, 2 end of run.
+        kind: u8,
+        /// The instant of this step.
+        stamp: Time,
+        /// Transmission events since the last step.
+        tx_events: Vec<TxEvent>,
+        /// Decoded frames since the last step.
+        rx: Vec<RxFrame>,
+    }
+}
+
+ros_msg! {
+    /// Position and velocity from an instant on.
+    Kinematics = "v2x_msgs" / "Kinematics" {
+        /// From when.
+        stamp: Time,
+        /// Position [m].
+        position: Point,
+        /// Velocity [m/s].
+        velocity: Vector3,
+    }
+}
+
+ros_msg! {
+    /// A transmit request.
+    TxRequest = "v2x_msgs" / "TxRequest" {
+        /// Node-chosen id.
+        req_id: u64,
+        /// The frame.
+        frame: Frame,
+        /// Transmit power [dBm].
+        tx_power_dbm: f64,
+        /// AIFS [ns].
+        aifs_ns: u64,
+        /// Backoff [slots].
+        backoff_slots: u32,
+    }
+}
+
+ros_msg! {
+    /// A beacon was generated (ground truth).
+    Generated = "v2x_msgs" / "Generated" {
+        /// Sequence number.
+        msg_id: u32,
+        /// Generation instant.
+        gen_time: Time,
+    }
+}
+
+ros_msg! {
+    /// State of a node (`/v2x/<node>/state`, and in uplinks).
+    NodeState = "v2x_msgs" / "NodeState" {
+        /// Sample instant.
+        stamp: Time,
+        /// Node id.
+        node: u32,
+        /// Position [m].
+        position: Point,
+        /// Velocity [m/s].
+        velocity: Vector3,
+        /// Density estimate [nodes].
+        n_est: u32,
+        /// Minimum CW [slots].
+        cw: u32,
+        /// Beacon rate [Hz].
+        beacon_rate_hz: f64,
+        /// Transmit power [dBm].
+        tx_power_dbm: f64,
+        /// Queue length [frames].
+        queue_len: u32,
+        /// Frames dropped so far [frames].
+        dropped: u32,
+    }
+}
+
+ros_msg! {
+    /// Node → channel: the answer closing a step (`/v2x/uplink`).
+    Uplink = "v2x_msgs" / "Uplink" {
+        /// Sender node id.
+        node: u32,
+        /// The downlink step answered (0 for hello).
+        seq: u64,
+        /// 0 hello, 1 answer.
+        kind: u8,
+        /// The instant answered.
+        stamp: Time,
+        /// Whether `next_event` is set.
+        has_next_event: bool,
+        /// The node's next own event.
+        next_event: Time,
+        /// Whether a reception can make the node submit at once.
+        reactive: bool,
+        /// Kinematics updates, applied first.
+        kinematics: Vec<Kinematics>,
+        /// Requests withdrawn, applied second.
+        cancel_tx: Vec<u64>,
+        /// Transmit requests, applied third.
+        tx: Vec<TxRequest>,
+        /// Beacons generated, applied fourth.
+        generated: Vec<Generated>,
+        /// State samples, applied last.
+        states: Vec<NodeState>,
+    }
+}
+
+ros_msg! {
+    /// Running channel statistics (`/v2x/channel/stats`).
+    ChannelStats = "v2x_msgs" / "ChannelStats" {
+        /// Simulated instant.
+        stamp: Time,
+        /// Frames put on air.
+        frames_transmitted: u64,
+        /// (frame, receiver) pairs decoded.
+        frames_decoded: u64,
+        /// (frame, receiver) pairs lost to SINR.
+        collisions: u64,
+        /// Mean CBR over vehicles so far.
+        cbr: f64,
+        /// BLR of the beacons evaluated so far.
+        blr: f64,
+        /// How far the run is behind its pace [s] (0 when on time or unpaced).
+        lag_s: f64,
+    }
+}
+
+/// Every message type declared here.
+pub fn all_specs() -> Vec<MsgSpec> {
+    vec![
+        Time::spec(),
+        Point::spec(),
+        Vector3::spec(),
+        Clock::spec(),
+        Frame::spec(),
+        RxFrame::spec(),
+        RxFrames::spec(),
+        TxEvent::spec(),
+        Downlink::spec(),
+        Kinematics::spec(),
+        TxRequest::spec(),
+        Generated::spec(),
+        NodeState::spec(),
+        Uplink::spec(),
+        ChannelStats::spec(),
+    ]
+}
+
+/// A wire message that does not make a valid protocol value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("malformed {msg}: field `{field}` = {value} ({allowed})")]
+pub struct Malformed {
+    /// Message type.
+    pub msg: &'static str,
+    /// Field.
+    pub field: &'static str,
+    /// Value.
+    pub value: String,
+    /// What is allowed.
+    pub allowed: &'static str,
+}
+
+fn bad(msg: &'static str, field: &'static str, value: impl ToString, allowed: &'static str) -> Malformed {
+    Malformed { msg, field, value: value.to_string(), allowed }
+}
+
+impl From<SimTime> for Time {
+    fn from(t: SimTime) -> Time {
+        let ns = t.as_nanos();
+        Time { sec: (ns / 1_000_000_000).min(i32::MAX as u64) as i32, nanosec: (ns % 1_000_000_000) as u32 }
+    }
+}
+
+impl Time {
+    /// As simulated time; negative or non-normalised values are malformed.
+    pub fn to_sim(self, msg: &'static str, field: &'static str) -> Result<SimTime, Malformed> {
+        if self.sec < 0 || self.nanosec >= 1_000_000_000 {
+            return Err(bad(msg, field, format!("{}s {}ns", self.sec, self.nanosec), "sec >= 0, nanosec < 1e9"));
+        }
+        Ok(SimTime(self.sec as u64 * 1_000_000_000 + self.nanosec as u64))
+    }
+}
+
+fn finite(msg: &'static str, field: &'static str, v: f64) -> Result<f64, Malformed> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(bad(msg, field, v, "a finite number"))
+    }
+}
+
+impl From<&ProtoFrame> for Frame {
+    fn from(f: &ProtoFrame) -> Frame {
+        Frame {
+            sender: f.sender,
+            kind: match f.kind {
+                FrameKind::Beacon => 0,
+                FrameKind::Relay => 1,
+            },
+            origin: f.origin,
+            msg_id: f.msg_id,
+            gen_time: f.gen_time.into(),
+            attempt: f.attempt,
+            position: Point { x: f.x_m, y: f.y_m, z: 0.0 },
+            speed_mps: f.speed_mps,
+            heading_rad: f.heading_rad,
+        }
+    }
+}
+
+impl Frame {
+    /// The protocol frame.
+    pub fn to_proto(&self) -> Result<ProtoFrame, Malformed> {
+        const M: &str = "v2x_msgs/Frame";
+        Ok(ProtoFrame {
+            sender: self.sender,
+            kind: match self.kind {
+                0 => FrameKind::Beacon,
+                1 => FrameKind::Relay,
+                k => return Err(bad(M, "kind", k, "0 (beacon) or 1 (relay)")),
+            },
+            origin: self.origin,
+            msg_id: self.msg_id,
+            gen_time: self.gen_time.to_sim(M, "gen_time")?,
+            attempt: self.attempt,
+            x_m: finite(M, "position.x", self.position.x)?,
+            y_m: finite(M, "position.y", self.position.y)?,
+            speed_mps: finite(M, "speed_mps", self.speed_mps)?,
+            heading_rad: finite(M, "heading_rad", self.heading_rad)?,
+        })
+    }
+}
+
+impl RxFrame {
+    /// Wire form of a delivery.
+    pub fn from_proto(index: u64, receiver: u32, r: &RxInfo) -> RxFrame {
+        RxFrame {
+            index,
+            stamp: r.t.into(),
+            receiver,
+            frame: (&r.frame).into(),
+            rx_power_dbm: r.rx_power_dbm,
+            sinr_db: r.sinr_db,
+            distance_m: r.distance_m,
+            los: r.los,
+        }
+    }
+    /// The protocol delivery.
+    pub fn to_proto(&self) -> Result<RxInfo, Malformed> {
+        const M: &str = "v2x_msgs/RxFrame";
+        Ok(RxInfo {
+            t: self.stamp.to_sim(M, "stamp")?,
+            frame: self.frame.to_proto()?,
+            rx_power_dbm: finite(M, "rx_power_dbm", self.rx_power_dbm)?,
+            sinr_db: self.sinr_db,
+            distance_m: finite(M, "distance_m", self.distance_m)?,
+            los: self.los,
+        })
+    }
+}
+
+impl Kinematics {
+    /// Wire form.
+    pub fn from_proto(k: &ProtoKinematics) -> Kinematics {
+        Kinematics {
+            stamp: k.t.into(),
+            position: Point { x: k.x_m, y: k.y_m, z: 0.0 },
+            velocity: Vector3 { x: k.vx_mps, y: k.vy_mps, z: 0.0 },
+        }
+    }
+    /// Protocol form.
+    pub fn to_proto(&self) -> Result<ProtoKinematics, Malformed> {
+        const M: &str = "v2x_msgs/Kinematics";
+        Ok(ProtoKinematics {
+            t: self.stamp.to_sim(M, "stamp")?,
+            x_m: finite(M, "position.x", self.position.x)?,
+            y_m: finite(M, "position.y", self.position.y)?,
+            vx_mps: finite(M, "velocity.x", self.velocity.x)?,
+            vy_mps: finite(M, "velocity.y", self.velocity.y)?,
+        })
+    }
+}
+
+impl TxRequest {
+    /// Wire form.
+    pub fn from_proto(r: &ProtoTx) -> TxRequest {
+        TxRequest {
+            req_id: r.req_id,
+            frame: (&r.frame).into(),
+            tx_power_dbm: r.tx_power_dbm,
+            aifs_ns: r.aifs.as_nanos(),
+            backoff_slots: r.backoff_slots,
+        }
+    }
+    /// Protocol form (ranges are checked by the channel engine).
+    pub fn to_proto(&self) -> Result<ProtoTx, Malformed> {
+        Ok(ProtoTx {
+            req_id: self.req_id,
+            frame: self.frame.to_proto()?,
+            tx_power_dbm: self.tx_power_dbm,
+            aifs: SimDuration(self.aifs_ns),
+            backoff_slots: self.backoff_slots,
+        })
+    }
+}
+
+impl NodeState {
+    /// Wire form of a state sample of `node` at position/velocity `kin`.
+    pub fn from_proto(node: u32, s: &ProtoState, kin: Option<&ProtoKinematics>) -> NodeState {
+        let (p, v) = match kin {
+            Some(k) => {
+                let (x, y) = k.position_at(s.t);
+                (Point { x, y, z: 0.0 }, Vector3 { x: k.vx_mps, y: k.vy_mps, z: 0.0 })
+            }
+            None => (Point::default(), Vector3::default()),
+        };
+        NodeState {
+            stamp: s.t.into(),
+            node,
+            position: p,
+            velocity: v,
+            n_est: s.n_est,
+            cw: s.cw,
+            beacon_rate_hz: s.beacon_rate_hz,
+            tx_power_dbm: s.tx_power_dbm,
+            queue_len: s.queue_len,
+            dropped: s.dropped,
+        }
+    }
+    /// Protocol form.
+    pub fn to_proto(&self) -> Result<ProtoState, Malformed> {
+        const M: &str = "v2x_msgs/NodeState";
+        Ok(ProtoState {
+            t: self.stamp.to_sim(M, "stamp")?,
+            n_est: self.n_est,
+            cw: self.cw,
+            beacon_rate_hz: finite(M, "beacon_rate_hz", self.beacon_rate_hz)?,
+            tx_power_dbm: finite(M, "tx_power_dbm", self.tx_power_dbm)?,
+            queue_len: self.queue_len,
+            dropped: self.dropped,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_round_trip_and_validation() {
+        let t = SimTime(61_000_000_123);
+        let w: Time = t.into();
+        assert_eq!((w.sec, w.nanosec), (61, 123));
+        assert_eq!(w.to_sim("m", "f").unwrap(), t);
+        assert!(Time { sec: -1, nanosec: 0 }.to_sim("m", "f").is_err());
+        assert!(Time { sec: 0, nanosec: 1_000_000_000 }.to_sim("m", "f").is_err());
+    }
+
+    #[test]
+    fn frame_kind_is_checked() {
+        let f = ProtoFrame {
+            sender: 1,
+            kind: FrameKind::Relay,
+            origin: 2,
+            msg_id: 3,
+            gen_time: SimTime(5),
+            attempt: 1,
+            x_m: 1.0,
+            y_m: 2.0,
+            speed_mps: 3.0,
+            heading_rad: 0.5,
+        };
+        let w: Frame = (&f).into();
+        assert_eq!(w.to_proto().unwrap(), f);
+        let e = Frame { kind: 9, ..w.clone() }.to_proto().unwrap_err();
+        assert!(e.to_string().contains("kind") && e.to_string().contains("9"));
+        assert!(Frame { speed_mps: f64::NAN, ..w }.to_proto().is_err());
+    }
+}
