@@ -7,7 +7,10 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 use v2x_emu::config::Config;
+use std::sync::atomic::{AtomicBool, Ordering};
 use v2x_emu::driver::direct;
+use v2x_emu::driver::ros2::{self, Pace, Ros2Options};
+use v2x_emu::ros2::Discovery;
 use v2x_emu::output::{write_outputs, Summary};
 use v2x_emu::scenario::Scenario;
 
@@ -36,6 +39,12 @@ enum Cmd {
 enum TransportArg {
     Direct,
     Ros2,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum DiscoveryArg {
+    Localhost,
+    Subnet,
 }
 
 #[derive(Args)]
@@ -90,12 +99,19 @@ impl ScenarioArgs {
 struct RunArgs {
     #[command(flatten)]
     scenario: ScenarioArgs,
-    /// Transport carrying the node/channel protocol.
-    #[arg(long, value_enum, default_value = "direct")]
+    /// Transport carrying the node/channel protocol: every node a ROS 2 node on DDS
+    /// (ros2), or all machines in one thread (direct).
+    #[arg(long, value_enum, default_value = "ros2")]
     transport: TransportArg,
-    /// Pacing: max, realtime, or a factor of real time (ros2 transport).
+    /// Pacing of the ros2 transport: max, realtime, or a factor of real time.
     #[arg(long, default_value = "max")]
     pace: String,
+    /// ros2: a node that does not answer a step within this many wall seconds ends the run.
+    #[arg(long, default_value_t = 10.0)]
+    node_timeout: f64,
+    /// ros2: DDS discovery range; default from ROS_AUTOMATIC_DISCOVERY_RANGE, else localhost.
+    #[arg(long, value_enum)]
+    discovery: Option<DiscoveryArg>,
     /// Output directory for summary.json and the CSVs.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -128,6 +144,9 @@ struct ConfigArgs {
 }
 
 fn main() {
+    let filter = tracing_subscriber::EnvFilter::try_from_default_env()
+        .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn,rustdds=error,ros2_client=error"));
+    tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr).init();
     let cli = Cli::parse();
     let r = match cli.cmd {
         Cmd::Run(a) => cmd_run(a),
@@ -143,33 +162,78 @@ fn main() {
 fn cmd_run(a: RunArgs) -> Result<()> {
     let config = a.scenario.load()?;
     let sc = Arc::new(Scenario::new(&config)?);
-    if a.transport == TransportArg::Ros2 {
-        bail!("--transport ros2 is not in this build yet; use --transport direct");
+    let pace: Pace = a.pace.parse().map_err(anyhow::Error::msg)?;
+    if a.transport == TransportArg::Direct && pace != Pace::Max {
+        bail!("--pace {}: the direct transport runs as fast as it can; pacing needs --transport ros2", a.pace);
     }
-    if a.pace != "max" {
-        bail!("--pace {}: the direct transport runs as fast as it can; pacing (realtime or a factor) needs --transport ros2", a.pace);
+    if !(a.node_timeout.is_finite() && a.node_timeout > 0.0 && a.node_timeout <= 3600.0) {
+        bail!("--node-timeout {}: allowed range is (0, 3600] s", a.node_timeout);
+    }
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        let _ = ctrlc::set_handler(move || {
+            if stop.swap(true, Ordering::SeqCst) {
+                std::process::exit(130);
+            }
+            eprintln!("\ninterrupted: finishing the run and writing partial outputs (Ctrl-C again to abort)");
+        });
     }
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let b = indicatif::ProgressBar::new((config.duration_s * 1000.0) as u64);
         b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} ms simulated  [{elapsed_precise}, eta {eta}]",
-            )
-            .expect("valid template"),
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} ms simulated  [{elapsed_precise}, eta {eta}]")
+                .expect("valid template"),
         );
         b
     });
-    let result = direct::run(sc, |t| {
+    let show = |t: v2x_emu::time::SimTime| {
         if let Some(b) = &bar {
             b.set_position((t.as_secs_f64() * 1000.0) as u64);
         }
-        true
-    });
+    };
+    let (result, transport_stats, failure) = match a.transport {
+        TransportArg::Direct => {
+            let stop = stop.clone();
+            let r = direct::run(sc, |t| {
+                show(t);
+                !stop.load(Ordering::Relaxed)
+            });
+            (r, None, None)
+        }
+        TransportArg::Ros2 => {
+            let (domain_id, env_discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;
+            let discovery = match a.discovery {
+                Some(DiscoveryArg::Localhost) => Discovery::Localhost,
+                Some(DiscoveryArg::Subnet) => Discovery::Subnet,
+                None => env_discovery,
+            };
+            let opts = Ros2Options {
+                pace,
+                node_timeout: std::time::Duration::from_secs_f64(a.node_timeout),
+                domain_id,
+                discovery,
+            };
+            match ros2::run(sc, opts, stop.clone(), show) {
+                Ok((r, ts)) => (r, Some(ts), None),
+                Err(ros2::Failure { error, partial }) => match partial {
+                    Some((r, ts)) => (r, Some(ts), Some(error)),
+                    None => return Err(error.into()),
+                },
+            }
+        }
+    };
     if let Some(b) = bar {
         b.finish_and_clear();
     }
     let summary = match &a.out {
-        Some(dir) => write_outputs(dir, &result)?,
+        Some(dir) => {
+            let s = write_outputs(dir, &result)?;
+            if let Some(ts) = &transport_stats {
+                std::fs::write(dir.join("transport.json"), serde_json::to_string_pretty(ts)? + "\n")?;
+            }
+            s
+        }
         None => Summary::of(&result),
     };
     if !a.quiet {
@@ -177,6 +241,9 @@ fn cmd_run(a: RunArgs) -> Result<()> {
         if let Some(dir) = &a.out {
             println!("  outputs in {}", dir.display());
         }
+    }
+    if let Some(e) = failure {
+        bail!("{e} (outputs gathered so far written, marked partial)");
     }
     Ok(())
 }

@@ -159,6 +159,21 @@ pub struct RxInfo {
     pub los: bool,
 }
 
+impl Uplink {
+    /// Rank in the canonical order in which the channel applies one node's uplinks of
+    /// one instant: kinematics, cancels, transmit requests, generated beacons, states.
+    /// Both transports apply them in this order (stable within a rank).
+    pub fn canonical_rank(&self) -> u8 {
+        match self {
+            Uplink::Kinematics(_) => 0,
+            Uplink::CancelTx { .. } => 1,
+            Uplink::Tx(_) => 2,
+            Uplink::Generated { .. } => 3,
+            Uplink::State(_) => 4,
+        }
+    }
+}
+
 /// A node's answer that closes its part of a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Ready {

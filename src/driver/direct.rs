@@ -4,7 +4,7 @@
 use super::{RunResult, Transport};
 use crate::channel::ChannelEngine;
 use crate::node::Node;
-use crate::protocol::{Downlink, NodeId, NodeMachine};
+use crate::protocol::{Downlink, NodeId, NodeMachine, Uplink};
 use crate::scenario::Scenario;
 use crate::time::SimTime;
 use std::cmp::Reverse;
@@ -22,6 +22,7 @@ pub struct DirectNetwork {
     heap: BinaryHeap<Reverse<(SimTime, NodeId)>>,
     touched: Vec<bool>,
     touched_list: Vec<NodeId>,
+    scratch: Vec<Uplink>,
     /// Instants stepped.
     pub steps: u64,
     /// Instants at which some node had to answer (a timer, a `TxEnded`, or a
@@ -42,6 +43,7 @@ impl DirectNetwork {
             heap: BinaryHeap::new(),
             touched: vec![false; n],
             touched_list: Vec::new(),
+            scratch: Vec::new(),
             steps: 0,
             answer_steps: 0,
         };
@@ -54,7 +56,12 @@ impl DirectNetwork {
 
     fn flush(&mut self, id: NodeId) {
         let node = &mut self.nodes[id as usize];
+        self.scratch.clear();
         while let Some(u) = node.poll_uplink() {
+            self.scratch.push(u);
+        }
+        self.scratch.sort_by_key(Uplink::canonical_rank);
+        for u in self.scratch.drain(..) {
             // Our own machines only send valid uplinks; a refusal is counted by the engine.
             let _ = self.channel.handle_uplink(id, u);
         }

@@ -1,6 +1,7 @@
 //! Drivers: what runs the sans-IO machines. Only drivers touch clocks, threads and I/O.
 
 pub mod direct;
+pub mod ros2;
 
 use crate::channel::EngineStats;
 use crate::metrics::Metrics;

@@ -1,3 +1,107 @@
-//! The ROS 2 surface: message types and the DDS plumbing (names, QoS, participant).
+//! The ROS 2 surface: message types, names, QoS, and the DDS participant.
+//!
+//! | topic | type | publisher | QoS |
+//! |---|---|---|---|
+//! | `/clock` | `rosgraph_msgs/msg/Clock` | channel | reliable, volatile, keep last 10 |
+//! | `/v2x/<node>/rx` | `v2x_msgs/msg/RxFrames` | channel | reliable, volatile, keep last 100 |
+//! | `/v2x/<node>/state` | `v2x_msgs/msg/NodeState` | each node | reliable, volatile, keep last 10 |
+//! | `/v2x/channel/stats` | `v2x_msgs/msg/ChannelStats` | channel | reliable, volatile, keep last 10 |
+//! | `/v2x/<node>/downlink` | `v2x_msgs/msg/Downlink` | channel | reliable, volatile, keep last 64 |
+//! | `/v2x/uplink` | `v2x_msgs/msg/Uplink` | each node | reliable, volatile, keep last 4096 |
 
 pub mod msgs;
+
+use ros2_client::qos::{Durability, History, WhenFull};
+use ros2_client::{Context, MessageTypeName, Name, NodeName, NodeOptions, QosProfile};
+
+/// Where DDS discovery may reach.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Discovery {
+    /// This host only (loopback): the default.
+    Localhost,
+    /// Every interface (other hosts on the subnet): an explicit choice.
+    Subnet,
+}
+
+/// Domain and discovery from the environment: `ROS_DOMAIN_ID` (0..=232, default 0),
+/// `ROS_AUTOMATIC_DISCOVERY_RANGE` (`LOCALHOST` default, `SUBNET`, `OFF` = localhost),
+/// and the older `ROS_LOCALHOST_ONLY=1`.
+pub fn from_env() -> Result<(u16, Discovery), String> {
+    let domain = match std::env::var("ROS_DOMAIN_ID") {
+        Ok(v) if !v.trim().is_empty() => match v.trim().parse::<u16>() {
+            Ok(d) if d <= 232 => d,
+            _ => return Err(format!("ROS_DOMAIN_ID = {v:?}: allowed range is 0..=232")),
+        },
+        _ => 0,
+    };
+    let discovery = match std::env::var("ROS_AUTOMATIC_DISCOVERY_RANGE").as_deref() {
+        Ok("SUBNET") => Discovery::Subnet,
+        Ok("LOCALHOST") | Ok("OFF") | Ok("SYSTEM_DEFAULT") | Ok("") | Err(_) => Discovery::Localhost,
+        Ok(other) => {
+            return Err(format!(
+                "ROS_AUTOMATIC_DISCOVERY_RANGE = {other:?}: allowed values are LOCALHOST, SUBNET, OFF, SYSTEM_DEFAULT"
+            ))
+        }
+    };
+    Ok((domain, discovery))
+}
+
+/// The one DDS participant of this process, wrapped as a ROS 2 context.
+pub fn context(domain_id: u16, discovery: Discovery) -> Result<Context, String> {
+    let mut b = rustdds::DomainParticipantBuilder::new(domain_id);
+    if discovery == Discovery::Localhost {
+        b = b.with_only_networks([std::net::IpAddr::from([127, 0, 0, 1])]);
+    }
+    let dp = b.build().map_err(|e| format!("{e:?}"))?;
+    Context::from_domain_participant(dp).map_err(|e| format!("{e:?}"))
+}
+
+/// DDS topic names (`rt/...`) that have at least one reader this participant knows of
+/// (its own readers included): lazily published user-facing topics check it.
+pub fn topics_with_readers(ctx: &Context) -> std::collections::BTreeSet<String> {
+    ctx.domain_participant().discovered_readers().into_iter().map(|r| r.subscription_topic_data.topic_name).collect()
+}
+
+/// A lean ROS 2 node `/v2x/<name>`: no rosout, no parameter services.
+pub fn lean_node(ctx: &Context, name: &str) -> Result<ros2_client::Node, String> {
+    let nn = NodeName::new("/v2x", name).map_err(|e| format!("{e:?}"))?;
+    ctx.new_node(nn, NodeOptions::new().enable_rosout(false).start_parameter_services(false))
+        .map_err(|e| format!("{e:?}"))
+}
+
+/// A `v2x_msgs` topic with an absolute name such as `/v2x/veh_3/rx`.
+pub fn topic(
+    node: &ros2_client::Node,
+    full_name: &str,
+    type_name: &str,
+    qos: &QosProfile,
+) -> Result<rustdds::Topic, String> {
+    let (ns, base) = full_name.rsplit_once('/').ok_or_else(|| format!("bad topic name {full_name}"))?;
+    let ns = if ns.is_empty() { "/" } else { ns };
+    let name = Name::new(ns, base).map_err(|e| format!("{e:?}"))?;
+    node.create_topic(&name, MessageTypeName::new("v2x_msgs", type_name), qos).map_err(|e| format!("{e:?}"))
+}
+
+/// `/clock` with the standard `rosgraph_msgs/msg/Clock` type.
+pub fn clock_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, String> {
+    let name = Name::new("/", "clock").map_err(|e| format!("{e:?}"))?;
+    node.create_topic(&name, MessageTypeName::new("rosgraph_msgs", "Clock"), &qos_user(10))
+        .map_err(|e| format!("{e:?}"))
+}
+
+/// Protocol QoS: reliable, volatile, keep last `depth`; a full writer waits.
+pub fn qos_reliable(depth: usize) -> QosProfile {
+    QosProfile::default()
+        .reliability_reliable(WhenFull::Block)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth })
+}
+
+/// User-facing QoS: reliable (so both reliable and best-effort readers match), volatile,
+/// keep last `depth`; a full send window drops rather than stalling the run.
+pub fn qos_user(depth: usize) -> QosProfile {
+    QosProfile::default()
+        .reliability_reliable(WhenFull::Fail)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth })
+}
