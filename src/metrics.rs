@@ -417,9 +417,16 @@ impl Metrics {
         }
     }
 
-    /// A state sample from node `j`.
+    /// A state sample from node `j`. Transports may deliver samples late; every use
+    /// sorts them by (time, node) first, so the order of arrival never matters.
     pub fn on_state(&mut self, j: NodeId, s: NodeState) {
         self.states.push((j, s));
+    }
+
+    fn sorted_states(&self) -> Vec<&(NodeId, NodeState)> {
+        let mut v: Vec<&(NodeId, NodeState)> = self.states.iter().collect();
+        v.sort_by_key(|(j, s)| (s.t, *j));
+        v
     }
 
     /// Close open intervals at the end of the run.
@@ -505,8 +512,8 @@ impl Metrics {
     /// Mean of the RSU power samples taken at or after warmup [dBm] (None without RSUs).
     pub fn mean_rsu_power_dbm(&self) -> Option<f64> {
         let xs: Vec<f64> = self
-            .states
-            .iter()
+            .sorted_states()
+            .into_iter()
             .filter(|(j, s)| *j >= self.vehicles && s.t >= self.warmup)
             .map(|(_, s)| s.tx_power_dbm)
             .collect();
@@ -515,8 +522,12 @@ impl Metrics {
 
     /// Mean N_est and CW over vehicle samples at or after warmup.
     pub fn mean_vehicle_n_est_cw(&self) -> (f64, f64) {
-        let xs: Vec<&NodeState> =
-            self.states.iter().filter(|(j, s)| *j < self.vehicles && s.t >= self.warmup).map(|(_, s)| s).collect();
+        let xs: Vec<&NodeState> = self
+            .sorted_states()
+            .into_iter()
+            .filter(|(j, s)| *j < self.vehicles && s.t >= self.warmup)
+            .map(|(_, s)| s)
+            .collect();
         if xs.is_empty() {
             return (0.0, 0.0);
         }
@@ -557,8 +568,7 @@ impl Metrics {
 
     /// The time series, in (time, node) order, with the CBR of the preceding window.
     pub fn state_rows(&self, name: impl Fn(NodeId) -> String) -> Vec<StateRow> {
-        let mut rows: Vec<&(NodeId, NodeState)> = self.states.iter().collect();
-        rows.sort_by_key(|(j, s)| (s.t, *j));
+        let rows = self.sorted_states();
         let w = self.cbr_window.as_nanos().max(1);
         rows.into_iter()
             .map(|&(j, s)| {

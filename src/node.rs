@@ -6,7 +6,9 @@
 use crate::games::{FixedRate, PaperRateGame, RatePolicy};
 use crate::mac::{doubled_cw, DensityEstimator};
 use crate::mobility::{Kinematics, Manhattan};
-use crate::protocol::{Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Ready, TxRequest, Uplink};
+use crate::protocol::{
+    Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Reactivity, Ready, TxEndReaction, TxRequest, Uplink,
+};
 use crate::rng::{node_rng, Stream};
 use crate::scenario::Scenario;
 use crate::time::{SimDuration, SimTime};
@@ -61,7 +63,6 @@ pub struct Vehicle {
     next_state: SimTime,
     service: Option<Service>,
     queued: Option<Frame>,
-    tx_ended: bool,
     next_req: u64,
     dropped: u32,
     out: VecDeque<Uplink>,
@@ -120,7 +121,6 @@ impl Vehicle {
             next_state: SimTime::ZERO,
             service: None,
             queued: None,
-            tx_ended: false,
             next_req: 0,
             dropped: 0,
             out: VecDeque::new(),
@@ -275,9 +275,10 @@ impl NodeMachine for Vehicle {
                     s.phase = Phase::OnAir;
                 }
             }
-            Downlink::TxEnded { req_id, .. } => {
+            Downlink::TxEnded { req_id, t } => {
                 if self.service.is_some_and(|s| s.req_id == req_id) {
-                    self.tx_ended = true;
+                    // Acts on the end's own instant, so a late delivery acts the same.
+                    self.on_tx_ended(t);
                 }
             }
             Downlink::Rx(ref rx) => {
@@ -296,9 +297,6 @@ impl NodeMachine for Vehicle {
     }
 
     fn handle_step(&mut self, now: SimTime) {
-        if std::mem::take(&mut self.tx_ended) {
-            self.on_tx_ended(now);
-        }
         // Timers due now, in a fixed order on ties: motion, rate game, beacon, ACK, state.
         loop {
             if self.motion_event().is_some_and(|t| t <= now) {
@@ -335,11 +333,23 @@ impl NodeMachine for Vehicle {
     }
 
     fn ready(&self) -> Ready {
-        let mut next = self.next_gen.min(self.next_state);
+        let mut next = self.next_gen;
         for t in [self.motion_event(), self.next_rate_update, self.ack_deadline()].into_iter().flatten() {
             next = next.min(t);
         }
-        Ready { next_event: Some(next), reactive: false }
+        let on_tx_end = match self.service {
+            Some(Service { phase: Phase::Pending | Phase::OnAir, acked, frame, .. }) => {
+                if self.queued.is_some() {
+                    TxEndReaction::Step
+                } else if !acked && (frame.attempt as u32) < self.sc.max_retransmissions {
+                    TxEndReaction::Timer(self.sc.ack_timeout)
+                } else {
+                    TxEndReaction::Nothing
+                }
+            }
+            _ => TxEndReaction::Nothing,
+        };
+        Ready { next_event: Some(next), next_passive: Some(self.next_state), reactive: Reactivity::None, on_tx_end }
     }
 }
 
@@ -533,11 +543,23 @@ impl NodeMachine for Rsu {
     }
 
     fn ready(&self) -> Ready {
-        let mut next = self.next_state.min(self.next_prune);
+        let mut passive = self.next_state.min(self.next_prune);
         if let Some(t) = self.next_power_update {
-            next = next.min(t);
+            passive = passive.min(t);
         }
-        Ready { next_event: Some(next), reactive: self.sc.mech.rsu_relaying }
+        let reactive = if !self.sc.mech.rsu_relaying {
+            Reactivity::None
+        } else if self.pending.is_some() || self.on_air.is_some() {
+            // Receptions only queue; another RSU's relay may cancel the pending one.
+            if self.sc.suppress_duplicates {
+                Reactivity::RelaysOnly
+            } else {
+                Reactivity::None
+            }
+        } else {
+            Reactivity::Any
+        };
+        Ready { next_event: None, next_passive: Some(passive), reactive, on_tx_end: TxEndReaction::Step }
     }
 }
 

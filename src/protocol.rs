@@ -174,13 +174,64 @@ impl Uplink {
     }
 }
 
+/// Which receptions can make a node submit (or cancel) at once.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reactivity {
+    /// None: receptions may be batched until the node's next step (vehicles).
+    None,
+    /// Only relay frames (an RSU with a relay pending: another RSU's relay may cancel it).
+    RelaysOnly,
+    /// Any decoded frame (an idle relaying RSU).
+    Any,
+}
+
+impl Reactivity {
+    /// Whether a decoded frame of this kind needs the node's answer at once.
+    pub fn reacts_to(self, kind: FrameKind) -> bool {
+        match self {
+            Reactivity::None => false,
+            Reactivity::RelaysOnly => kind == FrameKind::Relay,
+            Reactivity::Any => true,
+        }
+    }
+}
+
+/// What the node will do when its transmission (pending or on air) ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TxEndReaction {
+    /// It may submit at once: step it at the end.
+    Step,
+    /// It will only start a timer this long after the end (an implicit-ACK wait).
+    Timer(SimDuration),
+    /// Nothing.
+    Nothing,
+}
+
 /// A node's answer that closes its part of a step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Ready {
-    /// Its next own event (None: none scheduled).
+    /// Its next active event: a timer that may submit something or move another
+    /// active timer (beacon, retransmission, turn, rate game). None: none scheduled.
     pub next_event: Option<SimTime>,
-    /// Whether a reception can make it submit at once.
-    pub reactive: bool,
+    /// Its next passive event: a timer that only samples or updates internal state
+    /// (state reports, the power game, housekeeping). A driver may run passive timers
+    /// late, in order, just before the node's next step, after the deliveries up to
+    /// their instant: the result is the same.
+    pub next_passive: Option<SimTime>,
+    /// Which receptions need its answer at once.
+    pub reactive: Reactivity,
+    /// What it does when its current transmission ends.
+    pub on_tx_end: TxEndReaction,
+}
+
+impl Ready {
+    /// The earliest of its active and passive events.
+    pub fn next_any(&self) -> Option<SimTime> {
+        match (self.next_event, self.next_passive) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
 }
 
 /// A node state machine (sans-IO): `handle_*` inputs, `poll_*` outputs.

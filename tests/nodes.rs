@@ -44,7 +44,7 @@ fn drain(n: &mut impl NodeMachine) -> Vec<Uplink> {
 /// Step a node through its own timers up to `until`.
 fn run_timers(n: &mut impl NodeMachine, until: SimTime) -> Vec<Uplink> {
     let mut out = Vec::new();
-    while let Some(t) = n.ready().next_event {
+    while let Some(t) = n.ready().next_any() {
         if t > until {
             break;
         }

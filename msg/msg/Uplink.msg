@@ -3,6 +3,12 @@
 # order below.
 uint8 KIND_HELLO=0
 uint8 KIND_ANSWER=1
+uint8 REACT_NONE=0
+uint8 REACT_RELAYS_ONLY=1
+uint8 REACT_ANY=2
+uint8 ON_TX_END_STEP=0
+uint8 ON_TX_END_TIMER=1
+uint8 ON_TX_END_NOTHING=2
 
 # Sender node id.
 uint32 node
@@ -14,10 +20,16 @@ uint8 kind
 builtin_interfaces/Time stamp
 # Whether next_event is set.
 bool has_next_event
-# The node's next own event (a beacon, a timer, a game update).
+# The node's next active event: a timer that may submit or move another active timer
+# (beacon, retransmission, turn, rate game). Passive timers (state samples, the power
+# game) the node runs itself, in order, before its next step.
 builtin_interfaces/Time next_event
-# Whether a reception can make the node submit at once (RSUs: yes; vehicles: no).
-bool reactive
+# Which receptions need the node's answer at once.
+uint8 reactivity
+# What the node does when its current transmission ends.
+uint8 on_tx_end
+# With ON_TX_END_TIMER: the timer it then starts, counted from the end [ns].
+uint64 on_tx_end_timer_ns
 Kinematics[] kinematics
 uint64[] cancel_tx
 TxRequest[] tx

@@ -4,7 +4,7 @@
 use super::{RunResult, Transport};
 use crate::channel::ChannelEngine;
 use crate::node::Node;
-use crate::protocol::{Downlink, NodeId, NodeMachine, Uplink};
+use crate::protocol::{Downlink, NodeId, NodeMachine, TxEndReaction, Uplink};
 use crate::scenario::Scenario;
 use crate::time::SimTime;
 use std::cmp::Reverse;
@@ -65,7 +65,7 @@ impl DirectNetwork {
             // Our own machines only send valid uplinks; a refusal is counted by the engine.
             let _ = self.channel.handle_uplink(id, u);
         }
-        let next = node.ready().next_event;
+        let next = node.ready().next_any();
         if next != self.wake[id as usize] {
             self.wake[id as usize] = next;
             if let Some(t) = next {
@@ -97,8 +97,8 @@ impl DirectNetwork {
         let downs = self.channel.advance(t);
         self.steps += 1;
         let mut answer = downs.iter().any(|(id, d)| match d {
-            Downlink::TxEnded { .. } => true,
-            Downlink::Rx(_) => self.nodes[*id as usize].ready().reactive,
+            Downlink::TxEnded { .. } => self.nodes[*id as usize].ready().on_tx_end == TxEndReaction::Step,
+            Downlink::Rx(r) => self.nodes[*id as usize].ready().reactive.reacts_to(r.frame.kind),
             Downlink::TxStarted { .. } => false,
         });
         for (id, d) in &downs {
@@ -112,7 +112,7 @@ impl DirectNetwork {
             self.heap.pop();
             if self.wake[id as usize] == Some(nt) {
                 self.touch(id);
-                answer = true;
+                answer |= self.nodes[id as usize].ready().next_event == Some(nt);
             }
         }
         self.answer_steps += answer as u64;

@@ -17,7 +17,7 @@
 use super::{RunResult, Transport};
 use crate::channel::ChannelEngine;
 use crate::node::Node;
-use crate::protocol::{Downlink, NodeId, NodeMachine, Uplink};
+use crate::protocol::{Downlink, NodeId, NodeMachine, Reactivity, TxEndReaction, Uplink};
 use crate::ros2::msgs;
 use crate::ros2::{self as surface, Discovery};
 use crate::scenario::Scenario;
@@ -114,6 +114,14 @@ impl From<Ros2Error> for Failure {
 pub struct TransportStats {
     /// Downlink steps sent.
     pub steps_sent: u64,
+    /// Instants at which at least one node was stepped (round trips).
+    pub round_trips: u64,
+    /// Steps sent because a node's timer was due.
+    pub steps_timer: u64,
+    /// Steps sent because a node's transmission ended.
+    pub steps_tx_end: u64,
+    /// Steps sent because a reactive node decoded a frame.
+    pub steps_rx: u64,
     /// Uplink answers accepted.
     pub answers: u64,
     /// Uplinks from a writer that is not the claimed node's own (dropped).
@@ -136,7 +144,8 @@ struct Slot {
     name: String,
     gid: Gid,
     next_event: Option<SimTime>,
-    reactive: bool,
+    reactive: Reactivity,
+    on_tx_end: TxEndReaction,
     seq: u64,
     next_index: u64,
     tx_events: Vec<msgs::TxEvent>,
@@ -145,6 +154,12 @@ struct Slot {
     /// Delivery index from which frames have not been shown on `/v2x/<node>/rx`.
     shown_from: u64,
 }
+
+/// History depth of `/v2x/uplink`: at most one answer per node is outstanding, plus
+/// room for stray messages from outside.
+const UPLINK_DEPTH: usize = 256;
+/// History depth of `/v2x/<node>/downlink`: at most one step per node is outstanding.
+const DOWNLINK_DEPTH: usize = 4;
 
 fn qos_protocol(depth: usize) -> ros2_client::QosProfile {
     surface::qos_reliable(depth)
@@ -183,7 +198,7 @@ async fn run_async(
 
     // The channel node and its endpoints.
     let mut chan = surface::lean_node(&ctx, "channel").map_err(setup("node /v2x/channel"))?;
-    let up_topic = surface::topic(&chan, "/v2x/uplink", msgs::Uplink::NAME, &qos_protocol(4096))
+    let up_topic = surface::topic(&chan, "/v2x/uplink", msgs::Uplink::NAME, &qos_protocol(UPLINK_DEPTH))
         .map_err(setup("topic /v2x/uplink"))?;
     let up_sub = chan
         .create_subscription::<msgs::Uplink>(&up_topic, None)
@@ -198,7 +213,7 @@ async fn run_async(
     let mut rx_pubs = Vec::new();
     let mut down_topics = Vec::new();
     for name in &names {
-        let t = surface::topic(&chan, &format!("/v2x/{name}/downlink"), msgs::Downlink::NAME, &qos_protocol(64))
+        let t = surface::topic(&chan, &format!("/v2x/{name}/downlink"), msgs::Downlink::NAME, &qos_protocol(DOWNLINK_DEPTH))
             .map_err(setup("downlink topic"))?;
         down_pubs.push(chan.create_publisher::<msgs::Downlink>(&t, None).map_err(setup("downlink publisher"))?);
         down_topics.push(t);
@@ -209,6 +224,7 @@ async fn run_async(
     let chan_gids: Vec<Gid> = down_pubs.iter().map(|p| p.gid()).collect();
 
     let listeners: Listeners = Arc::default();
+    let (shutdown_tx, shutdown_rx) = tokio::sync::watch::channel(false);
 
     // One task and one ROS 2 node per vehicle and RSU.
     let mut tasks = Vec::new();
@@ -231,7 +247,8 @@ async fn run_async(
             name: names[id as usize].clone(),
             gid: up.gid(),
             next_event: None,
-            reactive: false,
+            reactive: Reactivity::None,
+            on_tx_end: TxEndReaction::Step,
             seq: 0,
             next_index: 0,
             tx_events: Vec::new(),
@@ -242,7 +259,17 @@ async fn run_async(
         let machine = Node::new(id, &sc);
         let chan_gid = chan_gids[id as usize];
         let topic_name = format!("rt/v2x/{}/state", names[id as usize]);
-        tasks.push(tokio::spawn(node_task(id, machine, rn, sub, up, st, chan_gid, (listeners.clone(), topic_name))));
+        tasks.push(tokio::spawn(node_task(
+            id,
+            machine,
+            rn,
+            sub,
+            up,
+            st,
+            chan_gid,
+            (listeners.clone(), topic_name),
+            shutdown_rx.clone(),
+        )));
     }
 
     let mut stats = TransportStats::default();
@@ -398,11 +425,28 @@ async fn run_async(
                 }
                 Downlink::TxEnded { req_id, t } => {
                     s.tx_events.push(msgs::TxEvent { index, stamp: (*t).into(), req_id: *req_id, event: 1 });
-                    true
+                    match s.on_tx_end {
+                        TxEndReaction::Step => {
+                            stats.steps_tx_end += !is_stepped[*id as usize] as u64;
+                            true
+                        }
+                        TxEndReaction::Timer(d) => {
+                            // The node will start this timer when it learns of the end.
+                            let w = *t + d;
+                            if s.next_event.is_none_or(|e| w < e) {
+                                s.next_event = Some(w);
+                                heap.push(Reverse((w, *id)));
+                            }
+                            false
+                        }
+                        TxEndReaction::Nothing => false,
+                    }
                 }
                 Downlink::Rx(r) => {
                     s.rx.push(msgs::RxFrame::from_proto(index, *id, r));
-                    s.reactive
+                    let react = s.reactive.reacts_to(r.frame.kind);
+                    stats.steps_rx += (react && !is_stepped[*id as usize]) as u64;
+                    react
                 }
             };
             if must && !is_stepped[*id as usize] {
@@ -418,6 +462,7 @@ async fn run_async(
             if slots[id as usize].next_event == Some(nt) && !is_stepped[id as usize] {
                 is_stepped[id as usize] = true;
                 stepped.push(id);
+                stats.steps_timer += 1;
             }
         }
         stepped.sort_unstable();
@@ -425,9 +470,10 @@ async fn run_async(
         for &id in &stepped {
             let msg = downlink(&mut slots[id as usize], id, msgs_kind::STEP, t);
             rx_listeners.show(id as usize, &mut slots[id as usize], &msg.rx, &rx_pubs).await;
-            let _ = down_pubs[id as usize].async_publish(msg).await;
+            let _ = down_pubs[id as usize].publish(msg);
         }
         stats.steps_sent += stepped.len() as u64;
+        stats.round_trips += !stepped.is_empty() as u64;
         let until = Instant::now() + opts.node_timeout;
         collect(&mut up_stream, &mut slots, &stepped, until, &mut stats).await;
         if let Some(&id) = stepped.iter().find(|&&id| slots[id as usize].answer.is_none()) {
@@ -457,14 +503,37 @@ async fn run_async(
         }
     }
     let final_t = if partial { reached } else { end };
+
+    // End of run: every node runs its passive timers before the end and answers; then
+    // the tasks finish, and endpoints, nodes and the context drop in that order.
+    if !matches!(result, Err(Ros2Error::NodeTimeout { .. })) {
+        for id in 0..n {
+            let msg = downlink(&mut slots[id as usize], id, msgs_kind::END, final_t);
+            let _ = down_pubs[id as usize].async_publish(msg).await;
+        }
+        let until = Instant::now() + opts.node_timeout;
+        collect(&mut up_stream, &mut slots, &all, until, &mut stats).await;
+        if let Some(s) = slots.iter().find(|s| s.answer.is_none()) {
+            if result.is_ok() {
+                result = Err(Ros2Error::NodeTimeout {
+                    node: s.name.clone(),
+                    seq: s.seq,
+                    t: final_t,
+                    timeout_s: opts.node_timeout.as_secs_f64(),
+                });
+                partial = true;
+            }
+        }
+        apply_answers(&mut engine, &mut slots, &all, &mut heap, &mut stats);
+    } else {
+        for id in 0..n {
+            let msg = downlink(&mut slots[id as usize], id, msgs_kind::END, final_t);
+            let _ = down_pubs[id as usize].async_publish(msg).await;
+        }
+    }
     engine.finish(final_t);
     let _ = clock_pub.async_publish(msgs::Clock { clock: final_t.into() }).await;
-
-    // End of run: tell every node, let the tasks finish, then drop endpoints in order.
-    for id in 0..n {
-        let msg = downlink(&mut slots[id as usize], id, msgs_kind::END, final_t);
-        let _ = down_pubs[id as usize].async_publish(msg).await;
-    }
+    let _ = shutdown_tx.send(true);
     for task in tasks {
         let _ = tokio::time::timeout(Duration::from_secs(2), task).await;
     }
@@ -584,7 +653,16 @@ fn apply_answers(
         let Some(a) = s.answer.take() else { continue };
         stats.answers += 1;
         let next = if a.has_next_event { a.next_event.to_sim("v2x_msgs/Uplink", "next_event").ok() } else { None };
-        s.reactive = a.reactive;
+        s.reactive = match a.reactivity {
+            0 => Reactivity::None,
+            1 => Reactivity::RelaysOnly,
+            _ => Reactivity::Any,
+        };
+        s.on_tx_end = match a.on_tx_end {
+            1 => TxEndReaction::Timer(SimDuration(a.on_tx_end_timer_ns)),
+            2 => TxEndReaction::Nothing,
+            _ => TxEndReaction::Step,
+        };
         if next != s.next_event || next.is_some() {
             s.next_event = next;
             if let Some(t) = next {
@@ -673,19 +751,23 @@ async fn node_task(
     state_pub: Publisher<msgs::NodeState>,
     chan_gid: Gid,
     state_listeners: (Listeners, String),
+    shutdown: tokio::sync::watch::Receiver<bool>,
 ) {
     let stream = sub.async_stream();
     futures::pin_mut!(stream);
     let mut last_seq = 0u64;
     let mut last_answer: Option<msgs::Uplink> = None;
     let mut hello = tokio::time::interval(Duration::from_millis(50));
+    let mut shutdown = shutdown;
     let mut kin: Option<crate::mobility::Kinematics> = None;
     loop {
         let d = tokio::select! {
+            _ = shutdown.changed() => break,
             _ = hello.tick(), if last_seq == 0 => {
                 let m = msgs::Uplink {
                     node: id, seq: 0, kind: 0, stamp: msgs::Time::default(), has_next_event: false,
-                    next_event: msgs::Time::default(), reactive: false, kinematics: vec![], cancel_tx: vec![],
+                    next_event: msgs::Time::default(), reactivity: 0, on_tx_end: 0, on_tx_end_timer_ns: 0,
+                    kinematics: vec![], cancel_tx: vec![],
                     tx: vec![], generated: vec![], states: vec![],
                 };
                 let _ = up.async_publish(m).await;
@@ -718,32 +800,44 @@ async fn node_task(
             continue;
         }
         let Ok(t) = d.stamp.to_sim("v2x_msgs/Downlink", "stamp") else { continue };
-        match d.kind {
-            msgs_kind::END => break,
-            msgs_kind::START => machine.start(SimTime::ZERO),
-            _ => {
-                // Merge transmission events and receptions by delivery index.
-                let mut items: BTreeMap<u64, Downlink> = BTreeMap::new();
-                for e in &d.tx_events {
-                    let Ok(et) = e.stamp.to_sim("v2x_msgs/TxEvent", "stamp") else { continue };
-                    let dl = if e.event == 0 {
-                        Downlink::TxStarted { req_id: e.req_id, t: et }
-                    } else {
-                        Downlink::TxEnded { req_id: e.req_id, t: et }
-                    };
-                    items.insert(e.index, dl);
+        // Merge transmission events and receptions by delivery index.
+        let mut items: BTreeMap<u64, Downlink> = BTreeMap::new();
+        for e in &d.tx_events {
+            let Ok(et) = e.stamp.to_sim("v2x_msgs/TxEvent", "stamp") else { continue };
+            let dl = if e.event == 0 {
+                Downlink::TxStarted { req_id: e.req_id, t: et }
+            } else {
+                Downlink::TxEnded { req_id: e.req_id, t: et }
+            };
+            items.insert(e.index, dl);
+        }
+        for r in &d.rx {
+            match r.to_proto() {
+                Ok(info) => {
+                    items.insert(r.index, Downlink::Rx(info));
                 }
-                for r in &d.rx {
-                    match r.to_proto() {
-                        Ok(info) => {
-                            items.insert(r.index, Downlink::Rx(info));
-                        }
-                        Err(e) => tracing::warn!(node = id, "delivery dropped: {e}"),
-                    }
+                Err(e) => tracing::warn!(node = id, "delivery dropped: {e}"),
+            }
+        }
+        let mut items = items.into_values().peekable();
+        let item_time = |d: &Downlink| match d {
+            Downlink::TxStarted { t, .. } | Downlink::TxEnded { t, .. } => *t,
+            Downlink::Rx(r) => r.t,
+        };
+        if d.kind == msgs_kind::START {
+            machine.start(SimTime::ZERO);
+        } else {
+            // Passive timers due before this instant, each after the deliveries up to it.
+            while let Some(tp) = machine.ready().next_passive.filter(|&tp| tp < t) {
+                while let Some(dl) = items.next_if(|dl| item_time(dl) <= tp) {
+                    machine.handle_downlink(&dl);
                 }
-                for dl in items.values() {
-                    machine.handle_downlink(dl);
-                }
+                machine.handle_step(tp);
+            }
+            for dl in items {
+                machine.handle_downlink(&dl);
+            }
+            if d.kind == msgs_kind::STEP {
                 machine.handle_step(t);
             }
         }
@@ -758,7 +852,20 @@ async fn node_task(
             stamp: t.into(),
             has_next_event: ready.next_event.is_some(),
             next_event: ready.next_event.unwrap_or(SimTime::ZERO).into(),
-            reactive: ready.reactive,
+            reactivity: match ready.reactive {
+                Reactivity::None => 0,
+                Reactivity::RelaysOnly => 1,
+                Reactivity::Any => 2,
+            },
+            on_tx_end: match ready.on_tx_end {
+                TxEndReaction::Step => 0,
+                TxEndReaction::Timer(_) => 1,
+                TxEndReaction::Nothing => 2,
+            },
+            on_tx_end_timer_ns: match ready.on_tx_end {
+                TxEndReaction::Timer(d) => d.as_nanos(),
+                _ => 0,
+            },
             kinematics: vec![],
             cancel_tx: vec![],
             tx: vec![],
@@ -784,7 +891,7 @@ async fn node_task(
                 }
             }
         }
-        let _ = up.async_publish(a.clone()).await;
+        let _ = up.publish(a.clone());
         last_seq = d.seq;
         last_answer = Some(a);
         if !user_states.is_empty() {
@@ -795,6 +902,8 @@ async fn node_task(
                 }
             }
         }
+        // After the END answer, stay until the channel has it (dropping a writer right
+        // after a write can lose the write), i.e. until shutdown.
     }
     drop(stream);
     drop(up);

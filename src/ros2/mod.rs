@@ -6,8 +6,8 @@
 //! | `/v2x/<node>/rx` | `v2x_msgs/msg/RxFrames` | channel | reliable, volatile, keep last 100 |
 //! | `/v2x/<node>/state` | `v2x_msgs/msg/NodeState` | each node | reliable, volatile, keep last 10 |
 //! | `/v2x/channel/stats` | `v2x_msgs/msg/ChannelStats` | channel | reliable, volatile, keep last 10 |
-//! | `/v2x/<node>/downlink` | `v2x_msgs/msg/Downlink` | channel | reliable, volatile, keep last 64 |
-//! | `/v2x/uplink` | `v2x_msgs/msg/Uplink` | each node | reliable, volatile, keep last 4096 |
+//! | `/v2x/<node>/downlink` | `v2x_msgs/msg/Downlink` | channel | reliable, volatile, keep last 4 |
+//! | `/v2x/uplink` | `v2x_msgs/msg/Uplink` | each node | reliable, volatile, keep last 256 |
 
 pub mod msgs;
 

@@ -278,10 +278,14 @@ ros_msg! {
         stamp: Time,
         /// Whether `next_event` is set.
         has_next_event: bool,
-        /// The node's next own event.
+        /// The node's next active event (passive ones it runs itself before its next step).
         next_event: Time,
-        /// Whether a reception can make the node submit at once.
-        reactive: bool,
+        /// Which receptions need the node's answer at once: 0 none, 1 relays only, 2 any.
+        reactivity: u8,
+        /// When its current transmission ends: 0 step it, 1 it starts a timer, 2 nothing.
+        on_tx_end: u8,
+        /// With `on_tx_end` = 1: the timer's length after the end [ns].
+        on_tx_end_timer_ns: u64,
         /// Kinematics updates, applied first.
         kinematics: Vec<Kinematics>,
         /// Requests withdrawn, applied second.
