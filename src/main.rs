@@ -112,6 +112,10 @@ struct RunArgs {
     /// ros2: DDS discovery range; default from ROS_AUTOMATIC_DISCOVERY_RANGE, else localhost.
     #[arg(long, value_enum)]
     discovery: Option<DiscoveryArg>,
+    /// Fault injection (tests): NODE@SECONDS makes that node stop answering at that
+    /// simulated time, e.g. veh_3@2.5.
+    #[arg(long, hide = true)]
+    fault_stall: Option<String>,
     /// Output directory for summary.json and the CSVs.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -146,7 +150,11 @@ struct ConfigArgs {
 fn main() {
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn,rustdds=error,ros2_client=error"));
-    tracing_subscriber::fmt().with_env_filter(filter).with_writer(std::io::stderr).init();
+    tracing_subscriber::fmt()
+        .with_env_filter(filter)
+        .with_writer(std::io::stderr)
+        .with_ansi(std::io::stderr().is_terminal())
+        .init();
     let cli = Cli::parse();
     let r = match cli.cmd {
         Cmd::Run(a) => cmd_run(a),
@@ -208,11 +216,23 @@ fn cmd_run(a: RunArgs) -> Result<()> {
                 Some(DiscoveryArg::Subnet) => Discovery::Subnet,
                 None => env_discovery,
             };
+            let stall = match &a.fault_stall {
+                None => None,
+                Some(spec) => {
+                    let (name, at) = spec.split_once('@').context("--fault-stall expects NODE@SECONDS")?;
+                    let id = (0..sc.nodes())
+                        .find(|&i| sc.node_name(i) == name)
+                        .with_context(|| format!("--fault-stall: unknown node `{name}`"))?;
+                    let at: f64 = at.parse().context("--fault-stall: SECONDS is not a number")?;
+                    Some((id, v2x_emu::time::SimTime::from_secs_f64(at)))
+                }
+            };
             let opts = Ros2Options {
                 pace,
                 node_timeout: std::time::Duration::from_secs_f64(a.node_timeout),
                 domain_id,
                 discovery,
+                stall,
             };
             match ros2::run(sc, opts, stop.clone(), show) {
                 Ok((r, ts)) => (r, Some(ts), None),
@@ -244,6 +264,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     }
     if let Some(e) = failure {
         bail!("{e} (outputs gathered so far written, marked partial)");
+    }
+    if result.partial {
+        eprintln!("run interrupted at {:.3} s simulated; outputs marked partial", result.simulated_s);
+        std::process::exit(130);
     }
     Ok(())
 }

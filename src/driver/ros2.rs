@@ -64,6 +64,8 @@ pub struct Ros2Options {
     pub domain_id: u16,
     /// Discovery range.
     pub discovery: Discovery,
+    /// Fault injection for tests: this node stops answering from this instant on.
+    pub stall: Option<(NodeId, SimTime)>,
 }
 
 /// Why a ROS 2 run failed.
@@ -269,6 +271,7 @@ async fn run_async(
             chan_gid,
             (listeners.clone(), topic_name),
             shutdown_rx.clone(),
+            opts.stall.filter(|(n, _)| *n == id).map(|(_, t)| t),
         )));
     }
 
@@ -578,6 +581,12 @@ fn downlink(s: &mut Slot, id: NodeId, kind: u8, t: SimTime) -> msgs::Downlink {
     }
 }
 
+/// Log the first few of a kind of dropped message, then every 1000th: a flood must
+/// not turn into a flood of log lines.
+fn noisy(count: u64) -> bool {
+    count <= 5 || count % 1000 == 0
+}
+
 /// The node id of an uplink if it comes from that node's own writer.
 fn accept_writer(
     slots: &[Slot],
@@ -587,12 +596,16 @@ fn accept_writer(
 ) -> Option<NodeId> {
     let Some(s) = slots.get(m.node as usize) else {
         stats.unknown_node += 1;
-        tracing::warn!(node = m.node, "uplink from unknown node id {} dropped", m.node);
+        if noisy(stats.unknown_node) {
+            tracing::warn!("uplink from unknown node id {} dropped ({} so far)", m.node, stats.unknown_node);
+        }
         return None;
     };
     if info.publisher_gid() != s.gid {
         stats.foreign_writer += 1;
-        tracing::warn!(node = %s.name, "uplink claiming to be {} from a foreign writer dropped", s.name);
+        if noisy(stats.foreign_writer) {
+            tracing::warn!("uplink claiming to be {} from a foreign writer dropped ({} so far)", s.name, stats.foreign_writer);
+        }
         return None;
     }
     Some(m.node)
@@ -622,7 +635,9 @@ async fn collect<S>(
             Ok(x) => x,
             Err(e) => {
                 stats.malformed += 1;
-                tracing::warn!("undecodable uplink dropped: {e:?}");
+                if noisy(stats.malformed) {
+                    tracing::warn!("undecodable uplink dropped ({} so far): {e:?}", stats.malformed);
+                }
                 continue;
             }
         };
@@ -752,6 +767,7 @@ async fn node_task(
     chan_gid: Gid,
     state_listeners: (Listeners, String),
     shutdown: tokio::sync::watch::Receiver<bool>,
+    stall_at: Option<SimTime>,
 ) {
     let stream = sub.async_stream();
     futures::pin_mut!(stream);
@@ -800,6 +816,9 @@ async fn node_task(
             continue;
         }
         let Ok(t) = d.stamp.to_sim("v2x_msgs/Downlink", "stamp") else { continue };
+        if stall_at.is_some_and(|s| t >= s) {
+            continue; // injected fault: this node has stopped answering
+        }
         // Merge transmission events and receptions by delivery index.
         let mut items: BTreeMap<u64, Downlink> = BTreeMap::new();
         for e in &d.tx_events {

@@ -1,0 +1,314 @@
+#!/usr/bin/env python3
+"""An independent DDS peer (Eclipse Cyclone DDS for Python) against a v2x-emu run.
+
+It starts `v2x-emu run --transport ros2` itself, then, while the emulation runs:
+  * subscribes to /v2x/veh_0/rx and /clock with types written from msg/*.msg,
+    decodes them and checks the values make sense;
+  * reads ros_discovery_info and checks the /v2x/... nodes are there (what
+    `ros2 node list` shows);
+  * with --attack, publishes forged uplinks on /v2x/uplink: an unknown node id,
+    a real node id from a foreign writer, malformed fields, and a flood, which the
+    emulator must count and drop without its results changing.
+
+Run it inside ../shared/tools/lo-netns. Prints "interop: N passed, M failed".
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+
+CYCLONE_XML = """<CycloneDDS><Domain id="any"><General>
+<Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast>
+</General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>200</MaxAutoParticipantIndex>
+<Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>"""
+os.environ.setdefault("CYCLONEDDS_URI", CYCLONE_XML)
+
+from cyclonedds.core import Policy, Qos  # noqa: E402
+from cyclonedds.domain import DomainParticipant  # noqa: E402
+from cyclonedds.idl import IdlStruct  # noqa: E402
+from cyclonedds.idl import types as t  # noqa: E402
+from cyclonedds.pub import DataWriter  # noqa: E402
+from cyclonedds.sub import DataReader  # noqa: E402
+from cyclonedds.topic import Topic  # noqa: E402
+from cyclonedds.util import duration  # noqa: E402
+
+
+def ros(pkg, name):
+    return f"{pkg}::msg::dds_::{name}_"
+
+
+# --- types written from the .msg files -------------------------------------------
+@dataclass
+class Time(IdlStruct, typename=ros("builtin_interfaces", "Time")):
+    sec: t.int32 = 0
+    nanosec: t.uint32 = 0
+
+
+@dataclass
+class Point(IdlStruct, typename=ros("geometry_msgs", "Point")):
+    x: t.float64 = 0.0
+    y: t.float64 = 0.0
+    z: t.float64 = 0.0
+
+
+@dataclass
+class Vector3(IdlStruct, typename=ros("geometry_msgs", "Vector3")):
+    x: t.float64 = 0.0
+    y: t.float64 = 0.0
+    z: t.float64 = 0.0
+
+
+@dataclass
+class Clock(IdlStruct, typename=ros("rosgraph_msgs", "Clock")):
+    clock: Time = field(default_factory=Time)
+
+
+@dataclass
+class Frame(IdlStruct, typename=ros("v2x_msgs", "Frame")):
+    sender: t.uint32 = 0
+    kind: t.uint8 = 0
+    origin: t.uint32 = 0
+    msg_id: t.uint32 = 0
+    gen_time: Time = field(default_factory=Time)
+    attempt: t.uint8 = 0
+    position: Point = field(default_factory=Point)
+    speed_mps: t.float64 = 0.0
+    heading_rad: t.float64 = 0.0
+
+
+@dataclass
+class RxFrame(IdlStruct, typename=ros("v2x_msgs", "RxFrame")):
+    index: t.uint64 = 0
+    stamp: Time = field(default_factory=Time)
+    receiver: t.uint32 = 0
+    frame: Frame = field(default_factory=Frame)
+    rx_power_dbm: t.float64 = 0.0
+    sinr_db: t.float64 = 0.0
+    distance_m: t.float64 = 0.0
+    los: bool = False
+
+
+@dataclass
+class RxFrames(IdlStruct, typename=ros("v2x_msgs", "RxFrames")):
+    stamp: Time = field(default_factory=Time)
+    receiver: t.uint32 = 0
+    frames: t.sequence[RxFrame] = field(default_factory=list)
+
+
+@dataclass
+class Kinematics(IdlStruct, typename=ros("v2x_msgs", "Kinematics")):
+    stamp: Time = field(default_factory=Time)
+    position: Point = field(default_factory=Point)
+    velocity: Vector3 = field(default_factory=Vector3)
+
+
+@dataclass
+class TxRequest(IdlStruct, typename=ros("v2x_msgs", "TxRequest")):
+    req_id: t.uint64 = 0
+    frame: Frame = field(default_factory=Frame)
+    tx_power_dbm: t.float64 = 0.0
+    aifs_ns: t.uint64 = 0
+    backoff_slots: t.uint32 = 0
+
+
+@dataclass
+class Generated(IdlStruct, typename=ros("v2x_msgs", "Generated")):
+    msg_id: t.uint32 = 0
+    gen_time: Time = field(default_factory=Time)
+
+
+@dataclass
+class NodeState(IdlStruct, typename=ros("v2x_msgs", "NodeState")):
+    stamp: Time = field(default_factory=Time)
+    node: t.uint32 = 0
+    position: Point = field(default_factory=Point)
+    velocity: Vector3 = field(default_factory=Vector3)
+    n_est: t.uint32 = 0
+    cw: t.uint32 = 0
+    beacon_rate_hz: t.float64 = 0.0
+    tx_power_dbm: t.float64 = 0.0
+    queue_len: t.uint32 = 0
+    dropped: t.uint32 = 0
+
+
+@dataclass
+class Uplink(IdlStruct, typename=ros("v2x_msgs", "Uplink")):
+    node: t.uint32 = 0
+    seq: t.uint64 = 0
+    kind: t.uint8 = 0
+    stamp: Time = field(default_factory=Time)
+    has_next_event: bool = False
+    next_event: Time = field(default_factory=Time)
+    reactivity: t.uint8 = 0
+    on_tx_end: t.uint8 = 0
+    on_tx_end_timer_ns: t.uint64 = 0
+    kinematics: t.sequence[Kinematics] = field(default_factory=list)
+    cancel_tx: t.sequence[t.uint64] = field(default_factory=list)
+    tx: t.sequence[TxRequest] = field(default_factory=list)
+    generated: t.sequence[Generated] = field(default_factory=list)
+    states: t.sequence[NodeState] = field(default_factory=list)
+
+
+@dataclass
+class Gid(IdlStruct, typename="rmw_dds_common::msg::dds_::Gid_"):
+    data: t.array[t.uint8, 16] = field(default_factory=lambda: [0] * 16)
+
+
+@dataclass
+class NodeEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::NodeEntitiesInfo_"):
+    node_namespace: str = ""
+    node_name: str = ""
+    reader_gid_seq: t.sequence[Gid] = field(default_factory=list)
+    writer_gid_seq: t.sequence[Gid] = field(default_factory=list)
+
+
+@dataclass
+class ParticipantEntitiesInfo(IdlStruct, typename="rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_"):
+    gid: Gid = field(default_factory=Gid)
+    node_entities_info_seq: t.sequence[NodeEntitiesInfo] = field(default_factory=list)
+
+
+def secs(tm):
+    return tm.sec + tm.nanosec * 1e-9
+
+
+class Checks:
+    def __init__(self):
+        self.passed = 0
+        self.failed = 0
+
+    def check(self, ok, what):
+        if ok:
+            self.passed += 1
+            print(f"  ok   {what}")
+        else:
+            self.failed += 1
+            print(f"  FAIL {what}")
+
+
+def main():
+    sys.stdout.reconfigure(line_buffering=True)
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", required=True, help="path to the v2x-emu binary")
+    ap.add_argument("--vehicles", type=int, default=20)
+    ap.add_argument("--duration", type=float, default=10.0)
+    ap.add_argument("--pace", default="2")
+    ap.add_argument("--seed", type=int, default=3)
+    ap.add_argument("--attack", action="store_true", help="also publish forged uplinks")
+    ap.add_argument("--out", default=None)
+    a = ap.parse_args()
+    rsus = 4
+    nodes = a.vehicles + rsus
+    out = a.out or tempfile.mkdtemp(prefix="v2x-interop-")
+    os.makedirs(out, exist_ok=True)
+
+    dp = DomainParticipant(0)
+    rel = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.History.KeepLast(1000))
+    rx_reader = DataReader(dp, Topic(dp, "rt/v2x/veh_0/rx", RxFrames), qos=rel)
+    clock_reader = DataReader(dp, Topic(dp, "rt/clock", Clock), qos=rel)
+    disc_qos = Qos(
+        Policy.Reliability.Reliable(duration(seconds=1)),
+        Policy.Durability.TransientLocal,
+        Policy.History.KeepLast(1),
+    )
+    disc_reader = DataReader(dp, Topic(dp, "ros_discovery_info", ParticipantEntitiesInfo), qos=disc_qos)
+    writer = None
+    if a.attack:
+        writer = DataWriter(dp, Topic(dp, "rt/v2x/uplink", Uplink), qos=rel)
+
+    cmd = [a.bin, "run", "--transport", "ros2", "--vehicles", str(a.vehicles), "--duration", str(a.duration),
+           "--seed", str(a.seed), "--pace", a.pace, "--out", out, "--quiet"]
+    errlog = open(os.path.join(out, "stderr.log"), "w+")
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errlog, text=True)
+    frames, clocks, node_names = [], [], set()
+    forged = 0
+    t0 = time.time()
+    while proc.poll() is None and time.time() - t0 < 300:
+        for m in rx_reader.take(N=1000):
+            if isinstance(m, RxFrames):
+                frames.extend(m.frames)
+        for m in clock_reader.take(N=1000):
+            if isinstance(m, Clock):
+                clocks.append(secs(m.clock))
+        for m in disc_reader.take(N=100):
+            if isinstance(m, ParticipantEntitiesInfo):
+                for n in m.node_entities_info_seq:
+                    node_names.add(n.node_namespace.rstrip("/") + "/" + n.node_name)
+        if writer is not None and time.time() - t0 > 1.0 and forged < 3000:
+            # Unknown node id; a real id from our (foreign) writer; malformed frame kind
+            # and a NaN power; then a flood of the same.
+            bad = [
+                Uplink(node=nodes + 7, seq=1, kind=1),
+                Uplink(node=3, seq=5, kind=1, has_next_event=True, next_event=Time(0, 1)),
+                Uplink(node=2, seq=9, kind=1, tx=[TxRequest(req_id=1, frame=Frame(sender=2, kind=9), tx_power_dbm=float("nan"))]),
+                Uplink(node=0, seq=0, kind=0),
+            ]
+            for _ in range(50):
+                for b in bad:
+                    writer.write(b)
+                    forged += 1
+        time.sleep(0.02)
+    try:
+        proc.wait(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+    errlog.seek(0)
+    stderr = errlog.read()
+    for m in rx_reader.take(N=10000):
+        if isinstance(m, RxFrames):
+            frames.extend(m.frames)
+
+    c = Checks()
+    print(f"interop: {len(frames)} frames on /v2x/veh_0/rx, {len(clocks)} /clock samples, "
+          f"{len(node_names)} nodes in ros_discovery_info, {forged} forged uplinks sent")
+    c.check(proc.returncode == 0, f"v2x-emu exited 0 (got {proc.returncode}; stderr tail: {stderr[-300:]!r})")
+    c.check(len(frames) > 50, "decoded frames arrive on /v2x/veh_0/rx")
+    c.check(all(f.receiver == 0 for f in frames), "every frame is for receiver 0")
+    c.check(all(0 <= f.frame.sender < nodes and f.frame.sender != 0 for f in frames), "sender ids exist and are not the receiver")
+    c.check(all(f.frame.origin < a.vehicles for f in frames), "origins are vehicles")
+    c.check(all(f.frame.kind in (0, 1) for f in frames), "frame kinds are beacon or relay")
+    c.check(all(f.frame.kind == 1 or f.frame.sender == f.frame.origin for f in frames), "beacons come from their origin")
+    c.check(all(f.frame.kind == 0 or f.frame.sender >= a.vehicles for f in frames), "relays come from RSUs")
+    c.check(all(-120.0 <= f.rx_power_dbm <= 30.0 for f in frames), "rx power within [-120, 30] dBm")
+    c.check(all(math.isfinite(f.sinr_db) and f.sinr_db >= 5.0 - 1e-9 for f in frames), "SINR finite and >= the 5 dB threshold")
+    c.check(all(0.0 <= f.distance_m <= 2 * 250.0 + 1 for f in frames), "distances within the area")
+    c.check(all(abs(f.frame.position.x) <= 251 and abs(f.frame.position.y) <= 251 for f in frames), "beacon positions inside the area")
+    idx = [f.index for f in frames]
+    c.check(idx == sorted(idx) and len(set(idx)) == len(idx), "delivery indices strictly increase")
+    st = [secs(f.stamp) for f in frames]
+    c.check(st == sorted(st) and (not st or 0 <= st[0] and st[-1] <= a.duration), "frame stamps increase within the run")
+    c.check(len(clocks) > 10, "/clock samples arrive")
+    c.check(all(b >= a_ for a_, b in zip(clocks, clocks[1:])), "/clock never goes back")
+    c.check(bool(clocks) and clocks[-1] >= a.duration * 0.9, "/clock reaches the end of the run")
+    want = {"/v2x/channel", "/v2x/veh_0", f"/v2x/veh_{a.vehicles - 1}", "/v2x/rsu_0", "/v2x/rsu_3"}
+    c.check(want <= node_names, f"ros_discovery_info lists the nodes {sorted(want)} (saw {len(node_names)})")
+    c.check(sum(1 for n in node_names if n.startswith("/v2x/")) == nodes + 1, "one ROS 2 node per vehicle and RSU, plus the channel")
+    summary_path = os.path.join(out, "summary.json")
+    if os.path.exists(summary_path):
+        s = json.load(open(summary_path))
+        c.check(s.get("transport") == "ros2" and not s.get("partial"), "summary.json complete, transport ros2")
+        if a.attack:
+            tr = json.load(open(os.path.join(out, "transport.json")))
+            dropped = tr["unknown_node"] + tr["foreign_writer"]
+            c.check(dropped > 0, f"forged uplinks counted and dropped ({tr['unknown_node']} unknown id, {tr['foreign_writer']} foreign writer)")
+            ref = os.path.join(out, "direct")
+            subprocess.run([a.bin, "run", "--transport", "direct", "--vehicles", str(a.vehicles), "--duration",
+                            str(a.duration), "--seed", str(a.seed), "--out", ref, "--quiet"], check=True)
+            d = json.load(open(os.path.join(ref, "summary.json")))
+            strip = lambda x: {k: v for k, v in x.items() if k not in ("wall_time_s", "transport")}
+            c.check(strip(s) == strip(d), "results under attack equal the direct transport's")
+    else:
+        c.check(False, "summary.json written")
+    print(f"interop: {c.passed} passed, {c.failed} failed")
+    return 0 if c.failed == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
