@@ -24,7 +24,7 @@ pub mod output;
 pub mod phy;
 pub mod propagation;
 pub mod protocol;
-pub mod ros2;
 pub mod rng;
+pub mod ros2;
 pub mod scenario;
 pub mod time;

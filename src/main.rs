@@ -4,14 +4,14 @@ use anyhow::{bail, Context, Result};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::io::IsTerminal;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 use v2x_emu::config::Config;
-use std::sync::atomic::{AtomicBool, Ordering};
 use v2x_emu::driver::direct;
 use v2x_emu::driver::ros2::{self, Pace, Ros2Options};
-use v2x_emu::ros2::Discovery;
 use v2x_emu::output::{write_outputs, Summary};
+use v2x_emu::ros2::Discovery;
 use v2x_emu::scenario::Scenario;
 
 #[derive(Parser)]
@@ -135,6 +135,16 @@ struct BenchArgs {
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Which transports to measure (ros2 speaks DDS: run it inside lo-netns here).
+    #[arg(long, value_enum, default_value = "both")]
+    transport: BenchTransport,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum BenchTransport {
+    Direct,
+    Ros2,
+    Both,
 }
 
 #[derive(Args)]
@@ -190,8 +200,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
         let b = indicatif::ProgressBar::new((config.duration_s * 1000.0) as u64);
         b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} ms simulated  [{elapsed_precise}, eta {eta}]")
-                .expect("valid template"),
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} ms simulated  [{elapsed_precise}, eta {eta}]",
+            )
+            .expect("valid template"),
         );
         b
     });
@@ -237,7 +249,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             match ros2::run(sc, opts, stop.clone(), show) {
                 Ok((r, ts)) => (r, Some(ts), None),
                 Err(ros2::Failure { error, partial }) => match partial {
-                    Some((r, ts)) => (r, Some(ts), Some(error)),
+                    Some(p) => {
+                        let (r, ts) = *p;
+                        (r, Some(ts), Some(error))
+                    }
                     None => return Err(error.into()),
                 },
             }
@@ -273,42 +288,100 @@ fn cmd_run(a: RunArgs) -> Result<()> {
 }
 
 fn cmd_bench(a: BenchArgs) -> Result<()> {
-    let cases = [(20u32, 250.0), (40, 250.0), (80, 250.0), (80, 1000.0)];
-    println!("direct transport, single thread, {} s simulated per case, best of {}", a.duration, a.repeat);
-    println!(
-        "{:>8} {:>8} {:>10} {:>12} {:>10} {:>12} {:>10} {:>12}",
-        "vehicles", "radius_m", "wall_s", "RTF", "frames", "links/s", "instants", "answer_inst"
-    );
-    for (v, r) in cases {
+    let scenario = |v: u32, r: f64| -> Result<Arc<Scenario>> {
         let mut c = Config::default();
         c.vehicles.count = v;
         c.area.radius_m = r;
         c.duration_s = a.duration;
         c.seed = a.seed;
-        let sc = Arc::new(Scenario::new(&c)?);
-        let mut best = f64::INFINITY;
-        let mut frames = 0;
-        let mut steps = (0, 0);
-        for _ in 0..a.repeat.max(1) {
-            let t0 = Instant::now();
-            let mut net = direct::DirectNetwork::new(sc.clone());
-            net.run_until_end(|_| true);
-            best = best.min(t0.elapsed().as_secs_f64());
-            frames = net.channel.metrics.frames.transmitted;
-            steps = (net.steps, net.answer_steps);
-        }
-        let links = frames as f64 * (sc.nodes() as f64 - 1.0);
+        Ok(Arc::new(Scenario::new(&c)?))
+    };
+    if a.transport != BenchTransport::Ros2 {
+        println!("direct transport, single thread, {} s simulated per case, best of {}", a.duration, a.repeat);
         println!(
-            "{:>8} {:>8} {:>10.3} {:>12.1} {:>10} {:>12.3e} {:>10} {:>12}",
-            v,
-            r,
-            best,
-            a.duration / best,
-            frames,
-            links / best,
-            steps.0,
-            steps.1
+            "{:>8} {:>8} {:>10} {:>12} {:>10} {:>12} {:>10} {:>12}",
+            "vehicles", "radius_m", "wall_s", "RTF", "frames", "links/s", "instants", "answer_inst"
         );
+        for (v, r) in [(20u32, 250.0), (40, 250.0), (80, 250.0), (80, 1000.0)] {
+            let sc = scenario(v, r)?;
+            let mut best = f64::INFINITY;
+            let mut frames = 0;
+            let mut steps = (0, 0);
+            for _ in 0..a.repeat.max(1) {
+                let t0 = Instant::now();
+                let mut net = direct::DirectNetwork::new(sc.clone());
+                net.run_until_end(|_| true);
+                best = best.min(t0.elapsed().as_secs_f64());
+                frames = net.channel.metrics.frames.transmitted;
+                steps = (net.steps, net.answer_steps);
+            }
+            let links = frames as f64 * (sc.nodes() as f64 - 1.0);
+            println!(
+                "{:>8} {:>8} {:>10.3} {:>12.1} {:>10} {:>12.3e} {:>10} {:>12}",
+                v,
+                r,
+                best,
+                a.duration / best,
+                frames,
+                links / best,
+                steps.0,
+                steps.1
+            );
+        }
+    }
+    if a.transport != BenchTransport::Direct {
+        let (domain_id, discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;
+        println!(
+            "ros2 transport (one DDS participant, a ROS 2 node per vehicle and RSU), pace max, {} s simulated, best of {}",
+            a.duration, a.repeat
+        );
+        println!(
+            "{:>8} {:>8} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12}",
+            "vehicles", "radius_m", "wall_s", "RTF", "direct_wall", "round_trips", "node_steps", "identical"
+        );
+        for (v, r) in [(20u32, 250.0), (80, 250.0)] {
+            let sc = scenario(v, r)?;
+            let reference = direct::run(sc.clone(), |_| true);
+            let mut best = f64::INFINITY;
+            let mut last = None;
+            for _ in 0..a.repeat.max(1) {
+                let opts = Ros2Options {
+                    pace: Pace::Max,
+                    node_timeout: std::time::Duration::from_secs(30),
+                    domain_id,
+                    discovery,
+                    stall: None,
+                };
+                let t0 = Instant::now();
+                let (res, ts) =
+                    ros2::run(sc.clone(), opts, Arc::new(AtomicBool::new(false)), |_| {}).map_err(|f| f.error)?;
+                best = best.min(t0.elapsed().as_secs_f64());
+                last = Some((res, ts));
+            }
+            let (res, ts) = last.expect("at least one repetition");
+            let strip = |s: &Summary| {
+                let mut v = serde_json::to_value(s).expect("summary serialises");
+                let o = v.as_object_mut().expect("object");
+                o.remove("wall_time_s");
+                o.remove("transport");
+                v
+            };
+            let same = strip(&Summary::of(&res)) == strip(&Summary::of(&reference));
+            println!(
+                "{:>8} {:>8} {:>10.3} {:>12.2} {:>12.3} {:>12} {:>12} {:>12}",
+                v,
+                r,
+                best,
+                a.duration / best,
+                reference.wall_time_s,
+                ts.round_trips,
+                ts.steps_sent,
+                if same { "yes" } else { "NO" }
+            );
+            if !same {
+                bail!("ros2 and direct summaries differ for {v} vehicles at {r} m");
+            }
+        }
     }
     Ok(())
 }

@@ -342,14 +342,20 @@ impl NodeMachine for Vehicle {
                 if self.queued.is_some() {
                     TxEndReaction::Step
                 } else if !acked && (frame.attempt as u32) < self.sc.max_retransmissions {
-                    TxEndReaction::Timer(self.sc.ack_timeout)
+                    TxEndReaction::Timer { after: self.sc.ack_timeout, unless_relay_of: Some(frame.msg_id) }
                 } else {
                     TxEndReaction::Nothing
                 }
             }
             _ => TxEndReaction::Nothing,
         };
-        Ready { next_event: Some(next), next_passive: Some(self.next_state), reactive: Reactivity::None, on_tx_end }
+        Ready {
+            next_event: Some(next),
+            next_passive: Some(self.next_state),
+            reactive: Reactivity::None,
+            on_tx_end,
+            reactive_after_tx_end: Reactivity::None,
+        }
     }
 }
 
@@ -557,9 +563,14 @@ impl NodeMachine for Rsu {
                 Reactivity::None
             }
         } else {
-            Reactivity::Any
+            // Idle: a new beacon makes it relay; another RSU's relay only marks it seen.
+            Reactivity::BeaconsOnly
         };
-        Ready { next_event: None, next_passive: Some(passive), reactive, on_tx_end: TxEndReaction::Step }
+        // With an empty queue the end of a relay changes nothing, unless beacons arrived
+        // meanwhile (they were batched while it was busy): then it must relay them.
+        let on_tx_end = if self.queue.is_empty() { TxEndReaction::StepIfDeliveries } else { TxEndReaction::Step };
+        let reactive_after_tx_end = if self.sc.mech.rsu_relaying { Reactivity::BeaconsOnly } else { Reactivity::None };
+        Ready { next_event: None, next_passive: Some(passive), reactive, on_tx_end, reactive_after_tx_end }
     }
 }
 

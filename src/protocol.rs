@@ -181,7 +181,9 @@ pub enum Reactivity {
     None,
     /// Only relay frames (an RSU with a relay pending: another RSU's relay may cancel it).
     RelaysOnly,
-    /// Any decoded frame (an idle relaying RSU).
+    /// Only vehicle beacons (an idle relaying RSU: a new beacon makes it relay).
+    BeaconsOnly,
+    /// Any decoded frame.
     Any,
 }
 
@@ -191,6 +193,7 @@ impl Reactivity {
         match self {
             Reactivity::None => false,
             Reactivity::RelaysOnly => kind == FrameKind::Relay,
+            Reactivity::BeaconsOnly => kind == FrameKind::Beacon,
             Reactivity::Any => true,
         }
     }
@@ -201,8 +204,18 @@ impl Reactivity {
 pub enum TxEndReaction {
     /// It may submit at once: step it at the end.
     Step,
-    /// It will only start a timer this long after the end (an implicit-ACK wait).
-    Timer(SimDuration),
+    /// It will only start a timer this long after the end (an implicit-ACK wait);
+    /// with `unless_relay_of`, the timer is void if the node decodes an RSU relay of
+    /// its own beacon with that message id by then (the implicit ACK).
+    Timer {
+        /// Timer length after the end.
+        after: SimDuration,
+        /// Message id whose relay voids the timer.
+        unless_relay_of: Option<u32>,
+    },
+    /// It acts only on receptions it has not been given yet: step it at the end if the
+    /// channel holds any for it, else nothing happens.
+    StepIfDeliveries,
     /// Nothing.
     Nothing,
 }
@@ -222,6 +235,8 @@ pub struct Ready {
     pub reactive: Reactivity,
     /// What it does when its current transmission ends.
     pub on_tx_end: TxEndReaction,
+    /// Its reactivity once that transmission has ended, if it is not stepped then.
+    pub reactive_after_tx_end: Reactivity,
 }
 
 impl Ready {

@@ -42,7 +42,8 @@ fn same_seed_same_summary_byte_for_byte_and_other_seeds_differ() {
         );
     }
     assert_eq!(without_wall_time(a.clone()), without_wall_time(b));
-    let c = run_to(&d.path().join("c"), &["--vehicles", "30", "--duration", "8", "--seed", "8"]);
+    let c =
+        run_to(&d.path().join("c"), &["--transport", "direct", "--vehicles", "30", "--duration", "8", "--seed", "8"]);
     assert_ne!(a["blr"], c["blr"]);
     assert_ne!(a["frames"], c["frames"]);
 }
@@ -99,7 +100,7 @@ fn default_run_writes_every_summary_field_and_the_csvs() {
 }
 
 fn run_err(args: &[&str]) -> String {
-    let out = bin().arg("run").args(args).arg("--quiet").output().unwrap();
+    let out = bin().args(["run", "--transport", "direct"]).args(args).arg("--quiet").output().unwrap();
     assert!(!out.status.success(), "should fail: {args:?}");
     let e = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(!e.contains("panicked"), "no panic: {e}");

@@ -6,9 +6,11 @@ uint8 KIND_ANSWER=1
 uint8 REACT_NONE=0
 uint8 REACT_RELAYS_ONLY=1
 uint8 REACT_ANY=2
+uint8 REACT_BEACONS_ONLY=3
 uint8 ON_TX_END_STEP=0
 uint8 ON_TX_END_TIMER=1
 uint8 ON_TX_END_NOTHING=2
+uint8 ON_TX_END_STEP_IF_DELIVERIES=3
 
 # Sender node id.
 uint32 node
@@ -30,6 +32,12 @@ uint8 reactivity
 uint8 on_tx_end
 # With ON_TX_END_TIMER: the timer it then starts, counted from the end [ns].
 uint64 on_tx_end_timer_ns
+# Its reactivity once that transmission has ended, if it is not stepped then.
+uint8 reactivity_after_tx_end
+# With ON_TX_END_TIMER: the timer is void if the node decodes an RSU relay of its own
+# beacon timer_msg_id first (the implicit ACK).
+bool timer_unless_relayed
+uint32 timer_msg_id
 Kinematics[] kinematics
 uint64[] cancel_tx
 TxRequest[] tx

@@ -97,7 +97,10 @@ impl DirectNetwork {
         let downs = self.channel.advance(t);
         self.steps += 1;
         let mut answer = downs.iter().any(|(id, d)| match d {
-            Downlink::TxEnded { .. } => self.nodes[*id as usize].ready().on_tx_end == TxEndReaction::Step,
+            Downlink::TxEnded { .. } => matches!(
+                self.nodes[*id as usize].ready().on_tx_end,
+                TxEndReaction::Step | TxEndReaction::StepIfDeliveries
+            ),
             Downlink::Rx(r) => self.nodes[*id as usize].ready().reactive.reacts_to(r.frame.kind),
             Downlink::TxStarted { .. } => false,
         });

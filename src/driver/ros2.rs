@@ -17,7 +17,7 @@
 use super::{RunResult, Transport};
 use crate::channel::ChannelEngine;
 use crate::node::Node;
-use crate::protocol::{Downlink, NodeId, NodeMachine, Reactivity, TxEndReaction, Uplink};
+use crate::protocol::{Downlink, FrameKind, NodeId, NodeMachine, Reactivity, TxEndReaction, Uplink};
 use crate::ros2::msgs;
 use crate::ros2::{self as surface, Discovery};
 use crate::scenario::Scenario;
@@ -102,7 +102,7 @@ pub struct Failure {
     /// What went wrong.
     pub error: Ros2Error,
     /// The partial result, when the failure came after the start.
-    pub partial: Option<(RunResult, TransportStats)>,
+    pub partial: Option<Box<(RunResult, TransportStats)>>,
 }
 
 impl From<Ros2Error> for Failure {
@@ -148,6 +148,10 @@ struct Slot {
     next_event: Option<SimTime>,
     reactive: Reactivity,
     on_tx_end: TxEndReaction,
+    reactive_after_tx_end: Reactivity,
+    /// A wake the node will need after a transmission ended (its implicit-ACK timer),
+    /// void if the relay of that message id reaches it first.
+    ack_wake: Option<(SimTime, Option<u32>)>,
     seq: u64,
     next_index: u64,
     tx_events: Vec<msgs::TxEvent>,
@@ -176,7 +180,7 @@ pub fn run(
     progress: impl FnMut(SimTime) + Send,
 ) -> Result<(RunResult, TransportStats), Failure> {
     let rt = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
+        .worker_threads(1)
         .enable_all()
         .build()
         .map_err(|e| Ros2Error::Setup(e.to_string()))?;
@@ -202,9 +206,8 @@ async fn run_async(
     let mut chan = surface::lean_node(&ctx, "channel").map_err(setup("node /v2x/channel"))?;
     let up_topic = surface::topic(&chan, "/v2x/uplink", msgs::Uplink::NAME, &qos_protocol(UPLINK_DEPTH))
         .map_err(setup("topic /v2x/uplink"))?;
-    let up_sub = chan
-        .create_subscription::<msgs::Uplink>(&up_topic, None)
-        .map_err(setup("subscription /v2x/uplink"))?;
+    let up_sub =
+        chan.create_subscription::<msgs::Uplink>(&up_topic, None).map_err(setup("subscription /v2x/uplink"))?;
     let clock_topic = surface::clock_topic(&chan).map_err(setup("topic /clock"))?;
     let clock_pub = chan.create_publisher::<msgs::Clock>(&clock_topic, None).map_err(setup("publisher /clock"))?;
     let stats_topic = surface::topic(&chan, "/v2x/channel/stats", msgs::ChannelStats::NAME, &surface::qos_user(10))
@@ -215,8 +218,13 @@ async fn run_async(
     let mut rx_pubs = Vec::new();
     let mut down_topics = Vec::new();
     for name in &names {
-        let t = surface::topic(&chan, &format!("/v2x/{name}/downlink"), msgs::Downlink::NAME, &qos_protocol(DOWNLINK_DEPTH))
-            .map_err(setup("downlink topic"))?;
+        let t = surface::topic(
+            &chan,
+            &format!("/v2x/{name}/downlink"),
+            msgs::Downlink::NAME,
+            &qos_protocol(DOWNLINK_DEPTH),
+        )
+        .map_err(setup("downlink topic"))?;
         down_pubs.push(chan.create_publisher::<msgs::Downlink>(&t, None).map_err(setup("downlink publisher"))?);
         down_topics.push(t);
         let r = surface::topic(&chan, &format!("/v2x/{name}/rx"), msgs::RxFrames::NAME, &surface::qos_user(100))
@@ -251,6 +259,8 @@ async fn run_async(
             next_event: None,
             reactive: Reactivity::None,
             on_tx_end: TxEndReaction::Step,
+            reactive_after_tx_end: Reactivity::None,
+            ack_wake: None,
             seq: 0,
             next_index: 0,
             tx_events: Vec::new(),
@@ -261,18 +271,17 @@ async fn run_async(
         let machine = Node::new(id, &sc);
         let chan_gid = chan_gids[id as usize];
         let topic_name = format!("rt/v2x/{}/state", names[id as usize]);
-        tasks.push(tokio::spawn(node_task(
-            id,
-            machine,
+        let ends = NodeEnds {
             rn,
             sub,
             up,
-            st,
+            state_pub: st,
             chan_gid,
-            (listeners.clone(), topic_name),
-            shutdown_rx.clone(),
-            opts.stall.filter(|(n, _)| *n == id).map(|(_, t)| t),
-        )));
+            state_listeners: (listeners.clone(), topic_name),
+            shutdown: shutdown_rx.clone(),
+            stall_at: opts.stall.filter(|(n, _)| *n == id).map(|(_, t)| t),
+        };
+        tasks.push(tokio::spawn(node_task(id, machine, ends)));
     }
 
     let mut stats = TransportStats::default();
@@ -352,7 +361,10 @@ async fn run_async(
         }
         let tn = loop {
             match heap.peek() {
-                Some(&Reverse((t, id))) if slots[id as usize].next_event != Some(t) => {
+                Some(&Reverse((t, id)))
+                    if slots[id as usize].next_event != Some(t)
+                        && slots[id as usize].ack_wake.is_none_or(|(w, _)| w != t) =>
+                {
                     heap.pop();
                 }
                 Some(&Reverse((t, _))) => break Some(t),
@@ -428,24 +440,41 @@ async fn run_async(
                 }
                 Downlink::TxEnded { req_id, t } => {
                     s.tx_events.push(msgs::TxEvent { index, stamp: (*t).into(), req_id: *req_id, event: 1 });
-                    match s.on_tx_end {
-                        TxEndReaction::Step => {
-                            stats.steps_tx_end += !is_stepped[*id as usize] as u64;
-                            true
-                        }
-                        TxEndReaction::Timer(d) => {
-                            // The node will start this timer when it learns of the end.
-                            let w = *t + d;
-                            if s.next_event.is_none_or(|e| w < e) {
-                                s.next_event = Some(w);
+                    let step = match s.on_tx_end {
+                        TxEndReaction::Step => true,
+                        TxEndReaction::StepIfDeliveries => !s.rx.is_empty(),
+                        TxEndReaction::Timer { after, unless_relay_of } => {
+                            // The node will start this timer when it learns of the end,
+                            // unless the implicit ACK is already among its deliveries.
+                            let acked = unless_relay_of.is_some_and(|m| {
+                                s.rx.iter().any(|r| r.frame.kind == 1 && r.frame.origin == *id && r.frame.msg_id == m)
+                            });
+                            if !acked {
+                                let w = *t + after;
+                                s.ack_wake = Some((w, unless_relay_of));
                                 heap.push(Reverse((w, *id)));
                             }
                             false
                         }
                         TxEndReaction::Nothing => false,
+                    };
+                    if step {
+                        stats.steps_tx_end += !is_stepped[*id as usize] as u64;
+                    } else {
+                        s.reactive = s.reactive_after_tx_end;
+                        s.on_tx_end = TxEndReaction::Nothing;
                     }
+                    step
                 }
                 Downlink::Rx(r) => {
+                    let f = &r.frame;
+                    if f.kind == FrameKind::Relay && f.origin == *id {
+                        if let Some((_, Some(m))) = s.ack_wake {
+                            if m == f.msg_id {
+                                s.ack_wake = None; // the implicit ACK voids the wake
+                            }
+                        }
+                    }
                     s.rx.push(msgs::RxFrame::from_proto(index, *id, r));
                     let react = s.reactive.reacts_to(r.frame.kind);
                     stats.steps_rx += (react && !is_stepped[*id as usize]) as u64;
@@ -462,7 +491,9 @@ async fn run_async(
                 break;
             }
             heap.pop();
-            if slots[id as usize].next_event == Some(nt) && !is_stepped[id as usize] {
+            let s = &slots[id as usize];
+            let due = s.next_event == Some(nt) || s.ack_wake.is_some_and(|(w, _)| w == nt);
+            if due && !is_stepped[id as usize] {
                 is_stepped[id as usize] = true;
                 stepped.push(id);
                 stats.steps_timer += 1;
@@ -497,11 +528,11 @@ async fn run_async(
         stepped.clear();
         reached = t;
         // Frames decoded by nodes that were not stepped: shown to listeners promptly.
-        for id in 0..n as usize {
-            if rx_listeners.listening[id] && !slots[id].rx.is_empty() {
-                let frames = std::mem::take(&mut slots[id].rx);
-                rx_listeners.show(id, &mut slots[id], &frames, &rx_pubs).await;
-                slots[id].rx = frames;
+        for (id, slot) in slots.iter_mut().enumerate() {
+            if rx_listeners.listening[id] && !slot.rx.is_empty() {
+                let frames = std::mem::take(&mut slot.rx);
+                rx_listeners.show(id, slot, &frames, &rx_pubs).await;
+                slot.rx = frames;
             }
         }
     }
@@ -554,7 +585,7 @@ async fn run_async(
         Ok(()) => Ok((run, stats)),
         Err(e) => {
             tracing::error!("{e}");
-            Err(Failure { error: e, partial: Some((run, stats)) })
+            Err(Failure { error: e, partial: Some(Box::new((run, stats))) })
         }
     }
 }
@@ -604,7 +635,11 @@ fn accept_writer(
     if info.publisher_gid() != s.gid {
         stats.foreign_writer += 1;
         if noisy(stats.foreign_writer) {
-            tracing::warn!("uplink claiming to be {} from a foreign writer dropped ({} so far)", s.name, stats.foreign_writer);
+            tracing::warn!(
+                "uplink claiming to be {} from a foreign writer dropped ({} so far)",
+                s.name,
+                stats.foreign_writer
+            );
         }
         return None;
     }
@@ -655,6 +690,24 @@ async fn collect<S>(
     }
 }
 
+fn reactivity(code: u8) -> Reactivity {
+    match code {
+        0 => Reactivity::None,
+        1 => Reactivity::RelaysOnly,
+        3 => Reactivity::BeaconsOnly,
+        _ => Reactivity::Any,
+    }
+}
+
+fn reactivity_code(r: Reactivity) -> u8 {
+    match r {
+        Reactivity::None => 0,
+        Reactivity::RelaysOnly => 1,
+        Reactivity::Any => 2,
+        Reactivity::BeaconsOnly => 3,
+    }
+}
+
 /// Apply the answers of `ids` (sorted) in node-id order, each in canonical order.
 fn apply_answers(
     engine: &mut ChannelEngine,
@@ -667,17 +720,20 @@ fn apply_answers(
         let s = &mut slots[id as usize];
         let Some(a) = s.answer.take() else { continue };
         stats.answers += 1;
+        // The node now knows of every end: its own next event covers any ACK timer.
+        s.ack_wake = None;
         let next = if a.has_next_event { a.next_event.to_sim("v2x_msgs/Uplink", "next_event").ok() } else { None };
-        s.reactive = match a.reactivity {
-            0 => Reactivity::None,
-            1 => Reactivity::RelaysOnly,
-            _ => Reactivity::Any,
-        };
+        s.reactive = reactivity(a.reactivity);
         s.on_tx_end = match a.on_tx_end {
-            1 => TxEndReaction::Timer(SimDuration(a.on_tx_end_timer_ns)),
+            1 => TxEndReaction::Timer {
+                after: SimDuration(a.on_tx_end_timer_ns),
+                unless_relay_of: a.timer_unless_relayed.then_some(a.timer_msg_id),
+            },
             2 => TxEndReaction::Nothing,
+            3 => TxEndReaction::StepIfDeliveries,
             _ => TxEndReaction::Step,
         };
+        s.reactive_after_tx_end = reactivity(a.reactivity_after_tx_end);
         if next != s.next_event || next.is_some() {
             s.next_event = next;
             if let Some(t) = next {
@@ -690,7 +746,9 @@ fn apply_answers(
         items.extend(a.cancel_tx.iter().map(|&r| Ok(Uplink::CancelTx { req_id: r })));
         items.extend(a.tx.iter().map(|r| r.to_proto().map(Uplink::Tx)));
         items.extend(a.generated.iter().map(|g| {
-            g.gen_time.to_sim("v2x_msgs/Generated", "gen_time").map(|t| Uplink::Generated { msg_id: g.msg_id, gen_time: t })
+            g.gen_time
+                .to_sim("v2x_msgs/Generated", "gen_time")
+                .map(|t| Uplink::Generated { msg_id: g.msg_id, gen_time: t })
         }));
         items.extend(a.states.iter().map(|st| st.to_proto().map(Uplink::State)));
         for item in items {
@@ -756,19 +814,24 @@ impl RxListeners {
     }
 }
 
-/// A vehicle or RSU: its machine behind its own ROS 2 node.
-async fn node_task(
-    id: NodeId,
-    mut machine: Node,
+/// What a node task holds: its ROS 2 node and endpoints, and its links to the run.
+struct NodeEnds {
     rn: ros2_client::Node,
     sub: ros2_client::Subscription<msgs::Downlink>,
     up: Publisher<msgs::Uplink>,
     state_pub: Publisher<msgs::NodeState>,
+    /// The channel's writer of this node's downlink: the only one accepted.
     chan_gid: Gid,
+    /// Topics with readers, and this node's state topic (DDS name).
     state_listeners: (Listeners, String),
     shutdown: tokio::sync::watch::Receiver<bool>,
+    /// Fault injection: stop answering from this instant.
     stall_at: Option<SimTime>,
-) {
+}
+
+/// A vehicle or RSU: its machine behind its own ROS 2 node.
+async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
+    let NodeEnds { rn, sub, up, state_pub, chan_gid, state_listeners, shutdown, stall_at } = ends;
     let stream = sub.async_stream();
     futures::pin_mut!(stream);
     let mut last_seq = 0u64;
@@ -783,6 +846,7 @@ async fn node_task(
                 let m = msgs::Uplink {
                     node: id, seq: 0, kind: 0, stamp: msgs::Time::default(), has_next_event: false,
                     next_event: msgs::Time::default(), reactivity: 0, on_tx_end: 0, on_tx_end_timer_ns: 0,
+                    reactivity_after_tx_end: 0, timer_unless_relayed: false, timer_msg_id: 0,
                     kinematics: vec![], cancel_tx: vec![],
                     tx: vec![], generated: vec![], states: vec![],
                 };
@@ -871,18 +935,21 @@ async fn node_task(
             stamp: t.into(),
             has_next_event: ready.next_event.is_some(),
             next_event: ready.next_event.unwrap_or(SimTime::ZERO).into(),
-            reactivity: match ready.reactive {
-                Reactivity::None => 0,
-                Reactivity::RelaysOnly => 1,
-                Reactivity::Any => 2,
-            },
+            reactivity: reactivity_code(ready.reactive),
             on_tx_end: match ready.on_tx_end {
                 TxEndReaction::Step => 0,
-                TxEndReaction::Timer(_) => 1,
+                TxEndReaction::Timer { .. } => 1,
                 TxEndReaction::Nothing => 2,
+                TxEndReaction::StepIfDeliveries => 3,
             },
+            reactivity_after_tx_end: reactivity_code(ready.reactive_after_tx_end),
             on_tx_end_timer_ns: match ready.on_tx_end {
-                TxEndReaction::Timer(d) => d.as_nanos(),
+                TxEndReaction::Timer { after, .. } => after.as_nanos(),
+                _ => 0,
+            },
+            timer_unless_relayed: matches!(ready.on_tx_end, TxEndReaction::Timer { unless_relay_of: Some(_), .. }),
+            timer_msg_id: match ready.on_tx_end {
+                TxEndReaction::Timer { unless_relay_of: Some(m), .. } => m,
                 _ => 0,
             },
             kinematics: vec![],
@@ -924,7 +991,6 @@ async fn node_task(
         // After the END answer, stay until the channel has it (dropping a writer right
         // after a write can lose the write), i.e. until shutdown.
     }
-    drop(stream);
     drop(up);
     drop(state_pub);
     drop(rn);

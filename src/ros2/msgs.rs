@@ -280,12 +280,19 @@ ros_msg! {
         has_next_event: bool,
         /// The node's next active event (passive ones it runs itself before its next step).
         next_event: Time,
-        /// Which receptions need the node's answer at once: 0 none, 1 relays only, 2 any.
+        /// Which receptions need the node's answer at once: 0 none, 1 relays, 2 any, 3 beacons.
         reactivity: u8,
-        /// When its current transmission ends: 0 step it, 1 it starts a timer, 2 nothing.
+        /// When its current transmission ends: 0 step it, 1 it starts a timer, 2 nothing,
+        /// 3 step it only if it has undelivered receptions.
         on_tx_end: u8,
         /// With `on_tx_end` = 1: the timer's length after the end [ns].
         on_tx_end_timer_ns: u64,
+        /// Reactivity once the transmission has ended, if not stepped then.
+        reactivity_after_tx_end: u8,
+        /// With `on_tx_end` = 1: the timer is void if a relay of `timer_msg_id` arrives first.
+        timer_unless_relayed: bool,
+        /// The node's own message id whose relay is its implicit ACK.
+        timer_msg_id: u32,
         /// Kinematics updates, applied first.
         kinematics: Vec<Kinematics>,
         /// Requests withdrawn, applied second.

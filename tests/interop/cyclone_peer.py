@@ -148,6 +148,9 @@ class Uplink(IdlStruct, typename=ros("v2x_msgs", "Uplink")):
     reactivity: t.uint8 = 0
     on_tx_end: t.uint8 = 0
     on_tx_end_timer_ns: t.uint64 = 0
+    reactivity_after_tx_end: t.uint8 = 0
+    timer_unless_relayed: bool = False
+    timer_msg_id: t.uint32 = 0
     kinematics: t.sequence[Kinematics] = field(default_factory=list)
     cancel_tx: t.sequence[t.uint64] = field(default_factory=list)
     tx: t.sequence[TxRequest] = field(default_factory=list)
@@ -208,7 +211,7 @@ def main():
     out = a.out or tempfile.mkdtemp(prefix="v2x-interop-")
     os.makedirs(out, exist_ok=True)
 
-    dp = DomainParticipant(0)
+    dp = DomainParticipant(int(os.environ.get("ROS_DOMAIN_ID", "0")))
     rel = Qos(Policy.Reliability.Reliable(duration(seconds=1)), Policy.History.KeepLast(1000))
     rx_reader = DataReader(dp, Topic(dp, "rt/v2x/veh_0/rx", RxFrames), qos=rel)
     clock_reader = DataReader(dp, Topic(dp, "rt/clock", Clock), qos=rel)

@@ -1,0 +1,177 @@
+//! The ROS 2 transport, black box: identical science to the direct transport, a
+//! stalled node ends the run with an error naming it, Ctrl-C writes partial outputs,
+//! pacing, and the independent-DDS interop peer.
+//!
+//! Every process that speaks DDS runs inside `../shared/tools/lo-netns` (a network
+//! namespace holding only loopback) unless the tests already run inside one.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+fn lo_netns() -> Option<PathBuf> {
+    if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
+        return None;
+    }
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/tools/lo-netns");
+    p.exists().then_some(p)
+}
+
+/// A command that speaks DDS: wrapped in lo-netns when we are not inside one.
+fn dds(program: &str) -> Command {
+    match lo_netns() {
+        Some(wrapper) => {
+            let mut c = Command::new(wrapper);
+            c.arg(program);
+            c
+        }
+        None => Command::new(program),
+    }
+}
+
+fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_v2x-emu")
+}
+
+/// A DDS domain of its own for each test, so tests running in parallel in one network
+/// namespace never see each other's traffic.
+fn domain(c: &mut Command, id: u16) -> &mut Command {
+    c.env("ROS_DOMAIN_ID", id.to_string())
+}
+
+fn run(transport: &str, dir: &Path, extra: &[&str], domain_id: u16) -> Output {
+    let mut c = if transport == "ros2" { dds(bin()) } else { Command::new(bin()) };
+    domain(&mut c, domain_id);
+    c.args(["run", "--transport", transport, "--quiet", "--out"]).arg(dir).args(extra);
+    c.output().unwrap()
+}
+
+fn summary(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+fn science(mut v: serde_json::Value) -> serde_json::Value {
+    let o = v.as_object_mut().unwrap();
+    o.remove("wall_time_s");
+    o.remove("transport");
+    v
+}
+
+fn assert_identical(args: &[&str], domain_id: u16) {
+    let d = tempfile::tempdir().unwrap();
+    let (r, x) = (d.path().join("ros2"), d.path().join("direct"));
+    let out = run("ros2", &r, args, domain_id);
+    assert!(out.status.success(), "ros2 run failed: {}", String::from_utf8_lossy(&out.stderr));
+    let out = run("direct", &x, args, domain_id);
+    assert!(out.status.success(), "direct run failed: {}", String::from_utf8_lossy(&out.stderr));
+    let (sr, sx) = (summary(&r), summary(&x));
+    assert_eq!(sr["transport"], "ros2");
+    assert_eq!(sx["transport"], "direct");
+    assert_eq!(science(sr), science(sx), "summary.json differs between transports for {args:?}");
+    for f in ["delay_cdf.csv", "prr_distance.csv", "timeseries.csv"] {
+        assert_eq!(std::fs::read(r.join(f)).unwrap(), std::fs::read(x.join(f)).unwrap(), "{f} differs for {args:?}");
+    }
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(r.join("transport.json")).unwrap()).unwrap();
+    assert!(t["steps_sent"].as_u64().unwrap() > 100, "the run went over DDS: {t}");
+    assert_eq!(t["foreign_writer"], 0);
+}
+
+#[test]
+fn ros2_equals_direct_with_every_mechanism_on() {
+    // 10 vehicles, 4 RSUs, 10 s, the paper's adaptive MAC (all mechanisms on), 250 m.
+    assert_identical(&["--vehicles", "10", "--duration", "10", "--seed", "11"], 11);
+}
+
+#[test]
+fn ros2_equals_direct_with_hidden_terminals_and_the_baseline() {
+    assert_identical(&["--vehicles", "12", "--duration", "6", "--radius", "1000", "--seed", "5"], 12);
+    assert_identical(&["--preset", "baseline", "--vehicles", "10", "--duration", "4", "--seed", "2"], 12);
+}
+
+#[test]
+fn a_node_that_stops_answering_ends_the_run_with_its_name() {
+    let d = tempfile::tempdir().unwrap();
+    let t0 = Instant::now();
+    let out = run(
+        "ros2",
+        d.path(),
+        &["--vehicles", "6", "--duration", "10", "--fault-stall", "veh_3@1.5", "--node-timeout", "1"],
+        13,
+    );
+    assert!(!out.status.success());
+    assert!(t0.elapsed() < Duration::from_secs(60), "no hang");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("node veh_3 did not answer"), "{err}");
+    let s = summary(d.path());
+    assert_eq!(s["partial"], true);
+    let reached = s["simulated_s"].as_f64().unwrap();
+    assert!((1.5..2.0).contains(&reached), "stopped near the stall: {reached}");
+}
+
+#[test]
+fn ctrl_c_writes_partial_outputs() {
+    let d = tempfile::tempdir().unwrap();
+    let mut c = dds(bin());
+    domain(&mut c, 14);
+    c.args([
+        "run",
+        "--transport",
+        "ros2",
+        "--vehicles",
+        "5",
+        "--duration",
+        "60",
+        "--pace",
+        "realtime",
+        "--quiet",
+        "--out",
+    ])
+    .arg(d.path());
+    let child = c.spawn().unwrap();
+    std::thread::sleep(Duration::from_millis(2500));
+    // Signal the emulator itself (the wrapper execs into it, keeping the pid).
+    Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
+    let s = summary(d.path());
+    assert_eq!(s["partial"], true);
+    let reached = s["simulated_s"].as_f64().unwrap();
+    assert!(reached > 0.5 && reached < 10.0, "paced at real time, stopped early: {reached}");
+    assert!(d.path().join("timeseries.csv").exists());
+}
+
+#[test]
+fn realtime_pace_follows_the_wall_clock() {
+    let d = tempfile::tempdir().unwrap();
+    let t0 = Instant::now();
+    let out = run("ros2", d.path(), &["--vehicles", "4", "--duration", "3", "--pace", "realtime"], 15);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let wall = t0.elapsed().as_secs_f64();
+    assert!(wall >= 3.0, "3 s simulated at real time took {wall} s");
+    let out = run("ros2", d.path(), &["--vehicles", "4", "--duration", "3", "--pace", "fast"], 15);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--pace fast"));
+}
+
+#[test]
+fn independent_dds_reader_decodes_our_topics_and_attacks_change_nothing() {
+    let have = Command::new("python3").args(["-c", "import cyclonedds"]).status().is_ok_and(|s| s.success());
+    if !have {
+        assert!(
+            std::env::var("V2X_REQUIRE_INTEROP").is_err(),
+            "V2X_REQUIRE_INTEROP is set but python3 cannot import cyclonedds"
+        );
+        eprintln!("skipped: python3 with cyclonedds not installed (pip install cyclonedds)");
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/interop/cyclone_peer.py");
+    let mut c = dds("python3");
+    domain(&mut c, 16);
+    c.arg(script).args(["--bin", bin(), "--attack", "--out"]).arg(d.path());
+    let out = c.output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "interop peer failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
+    assert!(text.contains(" 0 failed"), "{text}");
+}
