@@ -8,7 +8,8 @@
 //!   [`node`] (vehicle and RSU machines), [`channel`] (the air), [`metrics`];
 //! * the [`protocol`] between nodes and the channel, the same on every transport;
 //! * [`config`] and [`scenario`]: TOML in, validated parameters out;
-//! * [`driver`]s that run the machines (direct now; ROS 2 next), and [`output`].
+//! * [`driver`]s that run the machines (direct and ROS 2), [`output`], and the
+//!   research tooling: [`sweep`] and [`plot`].
 
 #![warn(missing_docs)]
 
@@ -22,9 +23,11 @@ pub mod mobility;
 pub mod node;
 pub mod output;
 pub mod phy;
+pub mod plot;
 pub mod propagation;
 pub mod protocol;
 pub mod rng;
 pub mod ros2;
 pub mod scenario;
+pub mod sweep;
 pub mod time;

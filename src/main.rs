@@ -33,6 +33,36 @@ enum Cmd {
     Bench(BenchArgs),
     /// Print a complete scenario file (every key, with its value) or check one.
     Config(ConfigArgs),
+    /// Run a grid of radius × vehicles × variant × seed (direct transport, in parallel,
+    /// resumable) and write tidy CSVs and plots.
+    Sweep(SweepArgs),
+    /// Draw the scenario: circle, streets, RSUs and vehicles at t = 0.
+    Layout(LayoutArgs),
+}
+
+#[derive(Args)]
+struct SweepArgs {
+    /// Sweep file; default config/sweeps/paper.toml (built in).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Output directory (points/, runs.csv, summary.csv, figures/).
+    #[arg(long, default_value = "sweep-out")]
+    out: PathBuf,
+    /// Parallel runs; default: the number of cores.
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+#[derive(Args)]
+struct LayoutArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Output file, .svg or .png.
+    #[arg(long)]
+    out: PathBuf,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -170,6 +200,8 @@ fn main() {
         Cmd::Run(a) => cmd_run(a),
         Cmd::Bench(a) => cmd_bench(a),
         Cmd::Config(a) => cmd_config(a),
+        Cmd::Sweep(a) => cmd_sweep(a),
+        Cmd::Layout(a) => cmd_layout(a),
     };
     if let Err(e) = r {
         eprintln!("error: {e:#}");
@@ -383,6 +415,116 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             }
         }
     }
+    Ok(())
+}
+
+fn cmd_sweep(a: SweepArgs) -> Result<()> {
+    use v2x_emu::sweep::{self, SweepConfig};
+    let (sw, origin_dir) = match &a.config {
+        Some(p) => {
+            let text = std::fs::read_to_string(p).with_context(|| format!("cannot read sweep file {}", p.display()))?;
+            (SweepConfig::from_toml_str(&text, &p.display().to_string())?, p.parent().map(|d| d.to_path_buf()))
+        }
+        None => {
+            (SweepConfig::from_toml_str(include_str!("../config/sweeps/paper.toml"), "config/sweeps/paper.toml")?, None)
+        }
+    };
+    sw.validate()?;
+    let base = match &sw.base {
+        Some(b) => {
+            let p = origin_dir.unwrap_or_default().join(b);
+            Config::from_file(&p)?
+        }
+        None => Config::default(),
+    };
+    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let stop = Arc::new(AtomicBool::new(false));
+    {
+        let stop = stop.clone();
+        let _ = ctrlc::set_handler(move || {
+            if stop.swap(true, Ordering::SeqCst) {
+                std::process::exit(130);
+            }
+            eprintln!("\ninterrupted: finishing the running points; restart the same command to resume");
+        });
+    }
+    let total = sw.points().len();
+    let bar = (!a.quiet && std::io::stderr().is_terminal()).then(|| {
+        let b = indicatif::ProgressBar::new(total as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} runs  [{elapsed_precise}, eta {eta}]")
+                .expect("valid template"),
+        );
+        b
+    });
+    let t0 = Instant::now();
+    let on_done = |n: usize, _total: usize| {
+        if let Some(b) = &bar {
+            b.set_position(n as u64);
+        }
+    };
+    let (report, results) = sweep::run_sweep(&sw, &base, &a.out, jobs, &stop, &on_done)?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let mut w = csv::Writer::from_path(a.out.join("runs.csv"))?;
+    for r in sweep::run_rows(&results) {
+        w.serialize(r)?;
+    }
+    w.flush()?;
+    let mut w = csv::Writer::from_path(a.out.join("summary.csv"))?;
+    for r in sweep::aggregate(&results) {
+        w.serialize(r)?;
+    }
+    w.flush()?;
+    if report.interrupted {
+        println!(
+            "sweep interrupted: {} of {} runs done ({} now, {} reused); run the same command again to resume",
+            report.computed + report.reused,
+            report.total,
+            report.computed,
+            report.reused
+        );
+        std::process::exit(130);
+    }
+    let figs = sweep::figures(&results, &sw, &a.out.join("figures"))?;
+    println!(
+        "sweep: {} runs ({} computed, {} reused) on {} threads in {:.1} s; {} figures (PNG and SVG) in {}",
+        report.total,
+        report.computed,
+        report.reused,
+        jobs,
+        t0.elapsed().as_secs_f64(),
+        figs.len(),
+        a.out.join("figures").display()
+    );
+    println!("  tidy CSVs: {} and {}", a.out.join("runs.csv").display(), a.out.join("summary.csv").display());
+    println!("  rerun a point alone: v2x-emu run --transport direct --config {}/points/<key>.toml", a.out.display());
+    Ok(())
+}
+
+fn cmd_layout(a: LayoutArgs) -> Result<()> {
+    use v2x_emu::node::Vehicle;
+    let config = a.scenario.load()?;
+    let sc = Arc::new(Scenario::new(&config)?);
+    let vehicles = (0..sc.vehicles)
+        .map(|id| {
+            let k = Vehicle::new(id, sc.clone()).kinematics();
+            ((k.x_m, k.y_m), (k.vx_mps, k.vy_mps))
+        })
+        .collect();
+    let layout = v2x_emu::plot::Layout {
+        radius_m: sc.grid.radius_m,
+        spacing_m: sc.grid.spacing_m,
+        rsus: sc.rsu_positions.clone(),
+        vehicles,
+        title: format!(
+            "{} vehicles, {} RSUs, R = {} m, streets every {} m (seed {})",
+            sc.vehicles, sc.rsus, sc.grid.radius_m, sc.grid.spacing_m, sc.seed
+        ),
+    };
+    v2x_emu::plot::render_layout(&layout, &a.out)?;
+    println!("layout written to {}", a.out.display());
     Ok(())
 }
 

@@ -1,0 +1,130 @@
+//! `v2x-emu sweep` and `v2x-emu layout`, black box.
+
+use std::path::Path;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_v2x-emu"))
+}
+
+const SMALL: &str = r#"
+seed = 9
+seeds = 2
+duration_s = 3.0
+radii_m = [250.0]
+vehicles = [10, 20]
+variants = ["adaptive"]
+"#;
+
+fn sweep(file: &Path, out: &Path) -> String {
+    let o =
+        bin().args(["sweep", "--quiet", "--jobs", "2", "--config"]).arg(file).arg("--out").arg(out).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout).unwrap()
+}
+
+#[test]
+fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
+    let d = tempfile::tempdir().unwrap();
+    let file = d.path().join("small.toml");
+    std::fs::write(&file, SMALL).unwrap();
+    let out = d.path().join("out");
+    let first = sweep(&file, &out);
+    assert!(first.contains("4 runs (4 computed, 0 reused)"), "{first}");
+
+    let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    assert_eq!(
+        runs.lines().next().unwrap(),
+        "radius_m,vehicles,variant,seed_index,seed,blr,delay_mean_s,delay_p85_s,cbr_mean,mean_beacon_rate_hz,frames_transmitted"
+    );
+    assert_eq!(runs.lines().count(), 1 + 4);
+    let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    assert_eq!(summary.lines().next().unwrap(), "radius_m,vehicles,variant,metric,n,mean,ci95");
+    assert!(summary.lines().any(|l| l.starts_with("250.0,20,adaptive,blr,2,")), "{summary}");
+    for fig in [
+        "blr_vs_vehicles_250m",
+        "delay_cdf_250m",
+        "blr_vs_radius",
+        "prr_vs_distance_250m",
+        "cbr_vs_vehicles",
+        "beacon_rate_vs_vehicles",
+        "rsu_power_vs_vehicles",
+        "delay_p85_vs_vehicles",
+    ] {
+        for ext in ["png", "svg"] {
+            let p = out.join("figures").join(format!("{fig}.{ext}"));
+            assert!(std::fs::metadata(&p).map(|m| m.len() > 1000).unwrap_or(false), "{} missing", p.display());
+        }
+    }
+    let svg = std::fs::read_to_string(out.join("figures/blr_vs_vehicles_250m.svg")).unwrap();
+    assert!(svg.contains("BLR [%]") && svg.contains("vehicles") && svg.contains("adaptive"), "axis labels and legend");
+
+    // Restart: nothing is recomputed, the outputs are the same.
+    let point_file = out.join("points/r250_v20_adaptive_s1.json");
+    let mtime = std::fs::metadata(&point_file).unwrap().modified().unwrap();
+    let again = sweep(&file, &out);
+    assert!(again.contains("(0 computed, 4 reused)"), "{again}");
+    assert_eq!(std::fs::metadata(&point_file).unwrap().modified().unwrap(), mtime);
+    assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), runs);
+
+    // A point rerun alone with `v2x-emu run` reproduces its row.
+    let alone = d.path().join("alone");
+    let o = bin()
+        .args(["run", "--transport", "direct", "--quiet", "--config"])
+        .arg(out.join("points/r250_v20_adaptive_s1.toml"))
+        .arg("--out")
+        .arg(&alone)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(alone.join("summary.json")).unwrap()).unwrap();
+    let p: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&point_file).unwrap()).unwrap();
+    let mut s2 = s.clone();
+    s2.as_object_mut().unwrap().remove("wall_time_s");
+    assert_eq!(s2, p["summary"], "the point's summary is reproduced by a lone run");
+    let row = runs.lines().find(|l| l.starts_with("250.0,20,adaptive,1,")).unwrap();
+    assert!(row.contains(&format!(",{},", s["seed"])), "{row}");
+    assert!(row.contains(&format!(",{},", s["blr"])), "{row} vs {}", s["blr"]);
+}
+
+#[test]
+fn bad_sweep_files_are_rejected() {
+    let d = tempfile::tempdir().unwrap();
+    for (text, want) in [
+        ("variants = [\"adaptive\", \"turbo\"]\n", "variants[1]"),
+        ("vehicles = []\n", "empty"),
+        ("radii_m = []\n", "empty"),
+        ("seeds = 0\n", "seeds"),
+        ("radius = [250.0]\n", "radius"),
+        ("radii_m = [-5.0]\nvehicles = [10]\nvariants = [\"adaptive\"]\nseeds = 1\n", "area.radius_m"),
+    ] {
+        let file = d.path().join("bad.toml");
+        std::fs::write(&file, text).unwrap();
+        let o = bin()
+            .args(["sweep", "--quiet", "--config"])
+            .arg(&file)
+            .arg("--out")
+            .arg(d.path().join("o"))
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "{text}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(want) && !e.contains("panicked"), "{text}: {e}");
+    }
+}
+
+#[test]
+fn layout_draws_svg_and_png() {
+    let d = tempfile::tempdir().unwrap();
+    for ext in ["svg", "png"] {
+        let p = d.path().join(format!("layout.{ext}"));
+        let o = bin().args(["layout", "--vehicles", "30", "--out"]).arg(&p).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(std::fs::metadata(&p).unwrap().len() > 1000);
+    }
+    let svg = std::fs::read_to_string(d.path().join("layout.svg")).unwrap();
+    assert!(svg.contains("RSUs (4)") && svg.contains("vehicles at t = 0 (30)"));
+    let o = bin().args(["layout", "--out"]).arg(d.path().join("layout.pdf")).output().unwrap();
+    assert!(!o.status.success());
+}
