@@ -146,6 +146,9 @@ struct RunArgs {
     /// simulated time, e.g. veh_3@2.5.
     #[arg(long, hide = true)]
     fault_stall: Option<String>,
+    /// Fault injection (tests): every node loses the first copy of every N-th answer.
+    #[arg(long, hide = true)]
+    fault_drop_every: Option<u64>,
     /// Output directory for summary.json and the CSVs.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -277,6 +280,7 @@ fn cmd_run(a: RunArgs) -> Result<()> {
                 domain_id,
                 discovery,
                 stall,
+                drop_every: a.fault_drop_every,
             };
             match ros2::run(sc, opts, stop.clone(), show) {
                 Ok((r, ts)) => (r, Some(ts), None),
@@ -376,13 +380,16 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             let reference = direct::run(sc.clone(), |_| true);
             let mut best = f64::INFINITY;
             let mut last = None;
-            for _ in 0..a.repeat.max(1) {
+            for rep in 0..a.repeat.max(1) {
+                // A fresh domain per run: the participant of an earlier run in this
+                // process must not be discovered (and matched) by the next one.
                 let opts = Ros2Options {
                     pace: Pace::Max,
                     node_timeout: std::time::Duration::from_secs(30),
-                    domain_id,
+                    domain_id: (domain_id + 1 + rep as u16 + if v == 20 { 0 } else { 100 }) % 233,
                     discovery,
                     stall: None,
+                    drop_every: None,
                 };
                 let t0 = Instant::now();
                 let (res, ts) =

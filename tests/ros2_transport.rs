@@ -90,6 +90,26 @@ fn ros2_equals_direct_with_hidden_terminals_and_the_baseline() {
 }
 
 #[test]
+fn lost_answers_are_recovered_and_change_nothing() {
+    // Every node loses the first copy of every 50th answer; the channel sends the step
+    // again and the node answers again. Same science, and the resends are counted.
+    let d = tempfile::tempdir().unwrap();
+    let (r, x) = (d.path().join("ros2"), d.path().join("direct"));
+    let args = ["--vehicles", "8", "--duration", "4", "--seed", "4"];
+    let mut lossy = args.to_vec();
+    lossy.extend(["--fault-drop-every", "50"]);
+    let out = run("ros2", &r, &lossy, 17);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(run("direct", &x, &args, 17).status.success());
+    assert_eq!(science(summary(&r)), science(summary(&x)));
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(r.join("transport.json")).unwrap()).unwrap();
+    let resent = t["resent_steps"].as_u64().unwrap();
+    let steps = t["steps_sent"].as_u64().unwrap();
+    assert!(resent >= steps / 60 && resent > 0, "about one in fifty steps resent: {resent} of {steps}");
+}
+
+#[test]
 fn a_node_that_stops_answering_ends_the_run_with_its_name() {
     let d = tempfile::tempdir().unwrap();
     let t0 = Instant::now();

@@ -66,6 +66,9 @@ pub struct Ros2Options {
     pub discovery: Discovery,
     /// Fault injection for tests: this node stops answering from this instant on.
     pub stall: Option<(NodeId, SimTime)>,
+    /// Fault injection for tests: every node loses the first copy of every n-th answer
+    /// (as a lossy transport would); the protocol's resend must recover it.
+    pub drop_every: Option<u64>,
 }
 
 /// Why a ROS 2 run failed.
@@ -134,6 +137,8 @@ pub struct TransportStats {
     pub unexpected_seq: u64,
     /// Uplinks that failed to decode or had malformed fields (dropped).
     pub malformed: u64,
+    /// Steps sent again because their answer had not come within 100 ms.
+    pub resent_steps: u64,
     /// Uplink items refused by the channel engine (out of range).
     pub refused_items: u64,
     /// Paced runs: steps processed later than their wall-clock target by > 10 ms.
@@ -159,6 +164,8 @@ struct Slot {
     answer: Option<msgs::Uplink>,
     /// Delivery index from which frames have not been shown on `/v2x/<node>/rx`.
     shown_from: u64,
+    /// The last step sent, kept to send again if it goes unanswered.
+    last_downlink: Option<msgs::Downlink>,
 }
 
 /// History depth of `/v2x/uplink`: at most one answer per node is outstanding, plus
@@ -168,8 +175,11 @@ const UPLINK_DEPTH: usize = 256;
 const DOWNLINK_DEPTH: usize = 4;
 
 fn qos_protocol(depth: usize) -> ros2_client::QosProfile {
-    surface::qos_reliable(depth)
+    surface::qos_protocol(depth)
 }
+
+/// An unanswered step is sent again after this long.
+const RESEND_AFTER: Duration = Duration::from_millis(100);
 
 /// Run a scenario on the ROS 2 transport. `stop` ends the run early (outputs are
 /// marked partial); `progress` gets the simulated time about once per simulated second.
@@ -267,6 +277,7 @@ async fn run_async(
             rx: Vec::new(),
             answer: None,
             shown_from: 0,
+            last_downlink: None,
         });
         let machine = Node::new(id, &sc);
         let chan_gid = chan_gids[id as usize];
@@ -280,6 +291,7 @@ async fn run_async(
             state_listeners: (listeners.clone(), topic_name),
             shutdown: shutdown_rx.clone(),
             stall_at: opts.stall.filter(|(n, _)| *n == id).map(|(_, t)| t),
+            drop_every: opts.drop_every,
         };
         tasks.push(tokio::spawn(node_task(id, machine, ends)));
     }
@@ -326,7 +338,7 @@ async fn run_async(
             let _ = down_pubs[id as usize].async_publish(msg).await;
         }
         let until = (Instant::now() + Duration::from_millis(300)).min(deadline);
-        collect(&mut up_stream, &mut slots, &all, until, &mut stats).await;
+        collect(&mut up_stream, &mut slots, &all, until, &down_pubs, &mut stats).await;
         if slots.iter().all(|s| s.answer.is_some()) {
             break;
         }
@@ -509,7 +521,7 @@ async fn run_async(
         stats.steps_sent += stepped.len() as u64;
         stats.round_trips += !stepped.is_empty() as u64;
         let until = Instant::now() + opts.node_timeout;
-        collect(&mut up_stream, &mut slots, &stepped, until, &mut stats).await;
+        collect(&mut up_stream, &mut slots, &stepped, until, &down_pubs, &mut stats).await;
         if let Some(&id) = stepped.iter().find(|&&id| slots[id as usize].answer.is_none()) {
             result = Err(Ros2Error::NodeTimeout {
                 node: slots[id as usize].name.clone(),
@@ -546,7 +558,7 @@ async fn run_async(
             let _ = down_pubs[id as usize].async_publish(msg).await;
         }
         let until = Instant::now() + opts.node_timeout;
-        collect(&mut up_stream, &mut slots, &all, until, &mut stats).await;
+        collect(&mut up_stream, &mut slots, &all, until, &down_pubs, &mut stats).await;
         if let Some(s) = slots.iter().find(|s| s.answer.is_none()) {
             if result.is_ok() {
                 result = Err(Ros2Error::NodeTimeout {
@@ -602,14 +614,16 @@ fn downlink(s: &mut Slot, id: NodeId, kind: u8, t: SimTime) -> msgs::Downlink {
         s.seq += 1;
     }
     s.answer = None;
-    msgs::Downlink {
+    let m = msgs::Downlink {
         node: id,
         seq: s.seq,
         kind,
         stamp: t.into(),
         tx_events: std::mem::take(&mut s.tx_events),
         rx: std::mem::take(&mut s.rx),
-    }
+    };
+    s.last_downlink = Some(m.clone());
+    m
 }
 
 /// Log the first few of a kind of dropped message, then every 1000th: a flood must
@@ -652,19 +666,35 @@ async fn collect<S>(
     slots: &mut [Slot],
     wanted: &[NodeId],
     until: Instant,
+    pubs: &[Publisher<msgs::Downlink>],
     stats: &mut TransportStats,
 ) where
     S: futures::Stream<Item = ros2_client::ReadResult<(msgs::Uplink, ros2_client::MessageInfo)>>,
 {
     let mut missing = wanted.iter().filter(|&&id| slots[id as usize].answer.is_none()).count();
+    let mut resend_at = Instant::now() + RESEND_AFTER;
     while missing > 0 {
-        let left = until.saturating_duration_since(Instant::now());
+        let now = Instant::now();
+        let left = until.saturating_duration_since(now);
         if left.is_zero() {
             return;
         }
-        let item = match tokio::time::timeout(left, stream.next()).await {
+        if now >= resend_at {
+            // Best-effort transport: a step or its answer may be lost; steps are idempotent.
+            for &id in wanted {
+                let s = &slots[id as usize];
+                if let (None, Some(m)) = (&s.answer, &s.last_downlink) {
+                    let _ = pubs[id as usize].publish(m.clone());
+                    stats.resent_steps += 1;
+                }
+            }
+            resend_at = now + RESEND_AFTER;
+        }
+        let wait = left.min(resend_at.saturating_duration_since(now));
+        let item = match tokio::time::timeout(wait, stream.next()).await {
             Ok(Some(item)) => item,
-            Ok(None) | Err(_) => return,
+            Ok(None) => return,
+            Err(_) => continue,
         };
         let (m, info) = match item {
             Ok(x) => x,
@@ -827,11 +857,13 @@ struct NodeEnds {
     shutdown: tokio::sync::watch::Receiver<bool>,
     /// Fault injection: stop answering from this instant.
     stall_at: Option<SimTime>,
+    /// Fault injection: lose the first copy of every n-th answer.
+    drop_every: Option<u64>,
 }
 
 /// A vehicle or RSU: its machine behind its own ROS 2 node.
 async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
-    let NodeEnds { rn, sub, up, state_pub, chan_gid, state_listeners, shutdown, stall_at } = ends;
+    let NodeEnds { rn, sub, up, state_pub, chan_gid, state_listeners, shutdown, stall_at, drop_every } = ends;
     let stream = sub.async_stream();
     futures::pin_mut!(stream);
     let mut last_seq = 0u64;
@@ -977,7 +1009,9 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
                 }
             }
         }
-        let _ = up.publish(a.clone());
+        if !drop_every.is_some_and(|n| n > 0 && d.seq % n == 0) {
+            let _ = up.publish(a.clone());
+        }
         last_seq = d.seq;
         last_answer = Some(a);
         if !user_states.is_empty() {

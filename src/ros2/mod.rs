@@ -6,8 +6,8 @@
 //! | `/v2x/<node>/rx` | `v2x_msgs/msg/RxFrames` | channel | reliable, volatile, keep last 100 |
 //! | `/v2x/<node>/state` | `v2x_msgs/msg/NodeState` | each node | reliable, volatile, keep last 10 |
 //! | `/v2x/channel/stats` | `v2x_msgs/msg/ChannelStats` | channel | reliable, volatile, keep last 10 |
-//! | `/v2x/<node>/downlink` | `v2x_msgs/msg/Downlink` | channel | reliable, volatile, keep last 4 |
-//! | `/v2x/uplink` | `v2x_msgs/msg/Uplink` | each node | reliable, volatile, keep last 256 |
+//! | `/v2x/<node>/downlink` | `v2x_msgs/msg/Downlink` | channel | best effort (the protocol resends), volatile, keep last 4 |
+//! | `/v2x/uplink` | `v2x_msgs/msg/Uplink` | each node | best effort (the protocol resends), volatile, keep last 256 |
 
 pub mod msgs;
 
@@ -93,6 +93,17 @@ pub fn clock_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, String> {
 pub fn qos_reliable(depth: usize) -> QosProfile {
     QosProfile::default()
         .reliability_reliable(WhenFull::Block)
+        .durability(Durability::Volatile)
+        .history(History::KeepLast { depth })
+}
+
+/// Protocol QoS: best effort, volatile, keep last `depth`. The time protocol itself
+/// makes delivery reliable: every step is answered, an unanswered step is sent again,
+/// and a repeated step is answered again (steps are idempotent). That saves DDS's
+/// heartbeat/acknack traffic on every message (about 20 % of the run time here).
+pub fn qos_protocol(depth: usize) -> QosProfile {
+    QosProfile::default()
+        .reliability_best_effort()
         .durability(Durability::Volatile)
         .history(History::KeepLast { depth })
 }
