@@ -60,6 +60,22 @@ impl Propagation {
         }
     }
 
+    /// The LOS state of one link: one uniform draw for the TR 37.885 curve (skipping
+    /// the `exp` where the curve is capped at 1), none for the fixed models.
+    #[inline]
+    fn draw_los<R: Rng>(&self, distance_m: f64, same_street: bool, rng: &mut R) -> bool {
+        match self.model {
+            LosModel::Tr37885 => {
+                let p = if distance_m * self.b_per_m <= self.a.ln() { 1.0 } else { self.p_los(distance_m) };
+                let u: f64 = rng.random();
+                u < p
+            }
+            LosModel::AlwaysLos => true,
+            LosModel::AlwaysNlos => false,
+            LosModel::SameStreet => same_street,
+        }
+    }
+
     /// Mean path loss without shadowing [dB]; distances below d0 are clamped to d0.
     pub fn mean_path_loss_db(&self, distance_m: f64, los: bool) -> f64 {
         let s = if los { self.los } else { self.nlos };
@@ -78,16 +94,7 @@ impl Propagation {
     /// that a link's outcome depends only on its own stream.
     #[inline]
     pub fn draw<R: Rng>(&self, distance_m: f64, same_street: bool, rng: &mut R) -> LinkDraw {
-        let los = match self.model {
-            LosModel::Tr37885 => {
-                let p = self.p_los(distance_m);
-                let u: f64 = rng.random();
-                u < p
-            }
-            LosModel::AlwaysLos => true,
-            LosModel::AlwaysNlos => false,
-            LosModel::SameStreet => same_street,
-        };
+        let los = self.draw_los(distance_m, same_street, rng);
         let s = if los { self.los } else { self.nlos };
         let mut pl = self.mean_path_loss_db(distance_m, los);
         if s.sigma_db > 0.0 {
@@ -105,16 +112,7 @@ impl Propagation {
     #[inline]
     pub fn draw_gain<R: Rng>(&self, distance_m: f64, same_street: bool, rng: &mut R) -> (bool, f64) {
         const L: f64 = std::f64::consts::LN_10 / 10.0;
-        let los = match self.model {
-            LosModel::Tr37885 => {
-                let p = if distance_m * self.b_per_m <= self.a.ln() { 1.0 } else { self.p_los(distance_m) };
-                let u: f64 = rng.random();
-                u < p
-            }
-            LosModel::AlwaysLos => true,
-            LosModel::AlwaysNlos => false,
-            LosModel::SameStreet => same_street,
-        };
+        let los = self.draw_los(distance_m, same_street, rng);
         let s = if los { self.los } else { self.nlos };
         let d = distance_m.max(self.d0_m);
         let mut exponent = -self.pl_d0_db * L - s.exponent * (d / self.d0_m).ln();

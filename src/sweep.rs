@@ -445,26 +445,32 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
     let xr = (vmin - 5.0, vmax + 5.0);
     let mut names = Vec::new();
     let main_variant = if sw.variants.iter().any(|v| v == "adaptive") { "adaptive" } else { sw.variants[0].as_str() };
+    // One line per variant, in the sweep's order and colours.
+    type Points = Vec<(f64, f64, f64)>;
+    let per_variant = |points: &dyn Fn(&str) -> Points| -> Vec<Series> {
+        sw.variants
+            .iter()
+            .enumerate()
+            .map(|(i, variant)| Series {
+                name: variant.clone(),
+                points: points(variant),
+                color: palette(i),
+                markers: true,
+            })
+            .collect()
+    };
     let ymax = |series: &[Series], floor: f64| {
         series.iter().flat_map(|s| s.points.iter().map(|p| p.1 + p.2)).fold(floor, f64::max) * 1.1
     };
 
     // BLR vs vehicles, per radius (the paper's Fig. 2a, 2b), all variants.
     for &r in &radii {
-        let series: Vec<Series> = sw
-            .variants
-            .iter()
-            .enumerate()
-            .map(|(i, variant)| Series {
-                name: variant.clone(),
-                points: vehicles
-                    .iter()
-                    .filter_map(|&v| metric(r, v, variant, "/blr").map(|(m, h)| (v as f64, m * 100.0, h * 100.0)))
-                    .collect(),
-                color: palette(i),
-                markers: true,
-            })
-            .collect();
+        let series = per_variant(&|variant| {
+            vehicles
+                .iter()
+                .filter_map(|&v| metric(r, v, variant, "/blr").map(|(m, h)| (v as f64, m * 100.0, h * 100.0)))
+                .collect()
+        });
         let name = format!("blr_vs_vehicles_{r}m");
         render(
             &Chart {
@@ -516,20 +522,9 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
 
     // BLR vs radius at the largest vehicle count (Fig. 2d).
     let v = vehicles.last().copied().unwrap_or(80);
-    let series: Vec<Series> = sw
-        .variants
-        .iter()
-        .enumerate()
-        .map(|(i, variant)| Series {
-            name: variant.clone(),
-            points: radii
-                .iter()
-                .filter_map(|&r| metric(r, v, variant, "/blr").map(|(m, h)| (r, m * 100.0, h * 100.0)))
-                .collect(),
-            color: palette(i),
-            markers: true,
-        })
-        .collect();
+    let series = per_variant(&|variant| {
+        radii.iter().filter_map(|&r| metric(r, v, variant, "/blr").map(|(m, h)| (r, m * 100.0, h * 100.0))).collect()
+    });
     let rmax = *radii.last().unwrap_or(&1000.0);
     render(
         &Chart {
