@@ -117,6 +117,8 @@ pub struct ChannelEngine {
     total_mw: Vec<f64>,
     /// Own transmission or summed power ≥ CCA threshold, per node.
     sensed: Vec<bool>,
+    /// Whether the node is transmitting (hot copy of `Radio::transmitting`).
+    on_air: Vec<bool>,
     /// Ground-truth metrics.
     pub metrics: Metrics,
     /// Engine counters.
@@ -153,6 +155,7 @@ impl ChannelEngine {
             link_pool: Vec::new(),
             total_mw: vec![0.0; n],
             sensed: vec![false; n],
+            on_air: vec![false; n],
             stats: EngineStats::default(),
             sc,
         }
@@ -356,7 +359,7 @@ impl ChannelEngine {
             self.total_mw.iter_mut().for_each(|t| *t = 0.0);
         }
         for j in 0..self.radios.len() {
-            let busy = self.total_mw[j] >= cca || self.radios[j].transmitting.is_some();
+            let busy = self.total_mw[j] >= cca || self.on_air[j];
             if busy != self.sensed[j] {
                 self.sensed[j] = busy;
                 let r = &mut self.radios[j];
@@ -448,6 +451,7 @@ impl ChannelEngine {
             let end = t + airtime;
             self.air.push(OnAir { id, tx: i, req: p.req, start: t, end, links });
             self.radios[i as usize].transmitting = Some(id);
+            self.on_air[i as usize] = true;
             self.push(end, Event::FrameEnd(id));
             self.metrics.on_tx_start(i, &p.req.frame, t);
             self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
@@ -519,6 +523,7 @@ impl ChannelEngine {
         }
         let tx = f.tx as usize;
         self.radios[tx].transmitting = None;
+        self.on_air[tx] = false;
         self.out.push((f.tx, Downlink::TxEnded { req_id: f.req.req_id, t }));
         let th = self.sc.phy.sinr_threshold_lin;
         let noise = self.sc.phy.noise_mw;

@@ -4,7 +4,7 @@
 use super::{RunResult, Transport};
 use crate::channel::ChannelEngine;
 use crate::node::Node;
-use crate::protocol::{Downlink, NodeId, NodeMachine, TxEndReaction, Uplink};
+use crate::protocol::{Downlink, NodeId, NodeMachine, Ready, TxEndReaction, Uplink};
 use crate::scenario::Scenario;
 use crate::time::SimTime;
 use std::cmp::Reverse;
@@ -19,6 +19,7 @@ pub struct DirectNetwork {
     /// The nodes, by id.
     pub nodes: Vec<Node>,
     wake: Vec<Option<SimTime>>,
+    ready: Vec<Ready>,
     heap: BinaryHeap<Reverse<(SimTime, NodeId)>>,
     touched: Vec<bool>,
     touched_list: Vec<NodeId>,
@@ -40,6 +41,16 @@ impl DirectNetwork {
             channel,
             nodes,
             wake: vec![None; n],
+            ready: vec![
+                Ready {
+                    next_event: None,
+                    next_passive: None,
+                    reactive: crate::protocol::Reactivity::None,
+                    on_tx_end: TxEndReaction::Nothing,
+                    reactive_after_tx_end: crate::protocol::Reactivity::None,
+                };
+                n
+            ],
             heap: BinaryHeap::new(),
             touched: vec![false; n],
             touched_list: Vec::new(),
@@ -65,7 +76,9 @@ impl DirectNetwork {
             // Our own machines only send valid uplinks; a refusal is counted by the engine.
             let _ = self.channel.handle_uplink(id, u);
         }
-        let next = node.ready().next_any();
+        let ready = node.ready();
+        self.ready[id as usize] = ready;
+        let next = ready.next_any();
         if next != self.wake[id as usize] {
             self.wake[id as usize] = next;
             if let Some(t) = next {
@@ -96,13 +109,17 @@ impl DirectNetwork {
     pub fn step(&mut self, t: SimTime) {
         let downs = self.channel.advance(t);
         self.steps += 1;
-        let mut answer = downs.iter().any(|(id, d)| match d {
-            Downlink::TxEnded { .. } => matches!(
-                self.nodes[*id as usize].ready().on_tx_end,
-                TxEndReaction::Step | TxEndReaction::StepIfDeliveries
-            ),
-            Downlink::Rx(r) => self.nodes[*id as usize].ready().reactive.reacts_to(r.frame.kind),
-            Downlink::TxStarted { .. } => false,
+        // Would a networked transport need an answer at this instant? (From each node's
+        // answer at its last step, as a networked channel knows it.)
+        let mut answer = downs.iter().any(|(id, d)| {
+            let r = &self.ready[*id as usize];
+            match d {
+                Downlink::TxEnded { .. } => {
+                    matches!(r.on_tx_end, TxEndReaction::Step | TxEndReaction::StepIfDeliveries)
+                }
+                Downlink::Rx(rx) => r.reactive.reacts_to(rx.frame.kind),
+                Downlink::TxStarted { .. } => false,
+            }
         });
         for (id, d) in &downs {
             self.nodes[*id as usize].handle_downlink(d);
@@ -115,7 +132,7 @@ impl DirectNetwork {
             self.heap.pop();
             if self.wake[id as usize] == Some(nt) {
                 self.touch(id);
-                answer |= self.nodes[id as usize].ready().next_event == Some(nt);
+                answer |= self.ready[id as usize].next_event == Some(nt);
             }
         }
         self.answer_steps += answer as u64;
