@@ -76,7 +76,6 @@ struct OnAir {
     tx: NodeId,
     req: TxRequest,
     start: SimTime,
-    end: SimTime,
     links: Vec<Link>,
 }
 
@@ -449,7 +448,7 @@ impl ChannelEngine {
                 *t += l.mw;
             }
             let end = t + airtime;
-            self.air.push(OnAir { id, tx: i, req: p.req, start: t, end, links });
+            self.air.push(OnAir { id, tx: i, req: p.req, start: t, links });
             self.radios[i as usize].transmitting = Some(id);
             self.on_air[i as usize] = true;
             self.push(end, Event::FrameEnd(id));
@@ -566,7 +565,6 @@ impl ChannelEngine {
                 ));
             }
         }
-        let _ = f.end;
         self.link_pool.push(f.links);
     }
 
