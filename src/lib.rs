@@ -12,6 +12,8 @@
 //!   research tooling: [`sweep`] and [`plot`].
 
 #![warn(missing_docs)]
+// Units are written in brackets, `[dBm]`, `[s]`: they are not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod channel;
 pub mod config;

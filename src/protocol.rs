@@ -1,19 +1,24 @@
 //! The node/channel protocol: what a vehicle or RSU and the channel exchange.
 //!
-//! The semantics are binding for every transport (see `docs` in the README):
+//! The semantics are binding for every transport (the README's "time protocol"):
 //!
 //! * Time belongs to the channel. At each instant `t` the channel first processes its
 //!   own events at `t` (frame ends, then every transmission whose backoff expires at
 //!   `t`, as one batch), then hands each node its [`Downlink`]s for `t` in order and
 //!   lets it run its own timers due at `t` (downlinks first, then timers).
-//! * The node then answers with its [`Uplink`]s and a [`Ready`] naming its next own
-//!   event. The channel applies the uplinks of instant `t` in ascending node-id order
-//!   and never advances past a time at which some node might still submit something.
+//! * The node then answers with its [`Uplink`]s and a [`Ready`]. The channel applies
+//!   the uplinks of instant `t` in ascending node-id order, each node's in
+//!   [`Uplink::canonical_rank`] order, and never advances past a time at which some
+//!   node might still submit something.
 //! * A transmit request made at `t` goes on air no earlier than the first slot
 //!   boundary after `t`, so nothing a node says at `t` can change what happened at `t`.
-//! * A node that is not reactive (a vehicle) never answers a reception with an
-//!   uplink, so its receptions may be batched until its next event; a node is always
-//!   asked to answer a `TxEnded` and its own timers.
+//! * In its [`Ready`] a node declares when it must be stepped: its next active timer;
+//!   which receptions make it act at once ([`Reactivity`]); what it does when its
+//!   transmission ends ([`TxEndReaction`]). Everything else may be delivered late, in
+//!   order, at its next step, and its passive timers (state samples, the power game)
+//!   may run late, just before that step, after the deliveries up to their instant.
+//!   Machines act on the instants carried by the deliveries, so late delivery gives
+//!   the same results; the direct transport simply steps every node at every instant.
 
 use crate::mobility::Kinematics;
 use crate::time::{SimDuration, SimTime};
