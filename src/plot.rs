@@ -2,6 +2,7 @@
 //! embedded DejaVu Sans font (no system fonts needed).
 
 use anyhow::{anyhow, Result};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -127,9 +128,23 @@ where
             )
             .map_err(e)?;
     }
+    let pos = if c.legend_upper_left { SeriesLabelPosition::UpperLeft } else { SeriesLabelPosition::UpperRight };
+    finish(&mut chart, &root, pos)
+}
+
+/// Draw the legend in the common style and write the picture out.
+fn finish<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    root: &DrawingArea<DB, Shift>,
+    pos: SeriesLabelPosition,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let e = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("drawing failed: {e:?}");
     chart
         .configure_series_labels()
-        .position(if c.legend_upper_left { SeriesLabelPosition::UpperLeft } else { SeriesLabelPosition::UpperRight })
+        .position(pos)
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 14))
@@ -228,16 +243,7 @@ where
         .map_err(e)?
         .label(format!("RSUs ({})", l.rsus.len()))
         .legend(move |(x, y)| Rectangle::new([(x + 5, y - 5), (x + 15, y + 5)], red.filled()));
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .draw()
-        .map_err(e)?;
-    root.present().map_err(e)?;
-    Ok(())
+    finish(&mut chart, &root, SeriesLabelPosition::UpperRight)
 }
 
 /// Draw the layout to `path` (`.png` or `.svg`).
