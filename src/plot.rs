@@ -133,8 +133,8 @@ where
 }
 
 /// Draw the legend in the common style and write the picture out.
-fn finish<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+fn finish<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
     root: &DrawingArea<DB, Shift>,
     pos: SeriesLabelPosition,
 ) -> Result<()>
