@@ -18,10 +18,17 @@ COPY config ./config
 COPY src ./src
 # No debug info in the image: a smaller binary and a faster build.
 ENV CARGO_PROFILE_RELEASE_DEBUG=0
-RUN cargo build --release --locked --bin v2x-emu
+# --build-arg FEATURES=security for DDS Security (the builder needs libssl-dev).
+ARG FEATURES=
+RUN cargo build --release --locked --bin v2x-emu ${FEATURES:+--features $FEATURES}
+# With `security` the binary links OpenSSL: take the builder's libssl/libcrypto along
+# (same Debian release), so the slim runtime needs nothing more.
+RUN mkdir -p /src/libs && ldd target/release/v2x-emu | awk '/libssl|libcrypto/ {print $3}' | xargs -r cp -t /src/libs
 
 FROM ${RUNTIME_IMAGE}
 COPY --from=build /src/target/release/v2x-emu /usr/local/bin/v2x-emu
+COPY --from=build /src/libs/ /usr/local/lib/v2x-emu/
+ENV LD_LIBRARY_PATH=/usr/local/lib/v2x-emu
 # In a container the other processes of a run are other hosts: discover over the
 # subnet (compose puts every service on an internal network with no route out).
 ENV ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET

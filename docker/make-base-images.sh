@@ -4,7 +4,8 @@
 # standard images so the same Dockerfile builds unchanged:
 #
 #   debian:bookworm-slim   Debian 12, minbase
-#   rust:1.95-bookworm     Debian 12 with gcc and libc6-dev, plus this machine's own
+#   rust:1.95-bookworm     Debian 12 with gcc, libc6-dev, libssl-dev and pkg-config
+#                          (as in the official image), plus this machine's own
 #                          Rust toolchain (rustup's server is not reachable here), and
 #                          this machine's CA bundle (its egress proxy signs TLS, and
 #                          cargo fetches crates through it)
@@ -41,7 +42,7 @@ if ! have "$RUST_TAG"; then
   toolchain=$(rustc --print sysroot)
   version=$(rustc --version)
   echo "make-base-images: $RUST_TAG from Debian bookworm + gcc, and $version from $toolchain" >&2
-  debootstrap --variant=minbase --include=gcc,libc6-dev,ca-certificates bookworm "$work/rust" "$MIRROR" \
+  debootstrap --variant=minbase --include=gcc,libc6-dev,ca-certificates,libssl-dev,pkg-config bookworm "$work/rust" "$MIRROR" \
     >"$work/rust.log" 2>&1 || { tail -20 "$work/rust.log" >&2; exit 1; }
   rm -rf "$work/rust/var/cache/apt/archives/"*.deb
   mkdir -p "$work/rust/usr/local/rust" "$work/rust/usr/local/cargo"

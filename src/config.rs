@@ -12,12 +12,12 @@ use std::path::Path;
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
     /// The file could not be read.
-    #[error("cannot read config {path}: {source}")]
+    #[error("cannot read config {path}: {why}")]
     Io {
         /// The file.
         path: String,
         /// Why.
-        source: std::io::Error,
+        why: String,
     },
     /// Not TOML, an unknown key, or a value of the wrong type.
     #[error("config {origin}: key `{key}`: {message}")]
@@ -26,6 +26,19 @@ pub enum ConfigError {
         origin: String,
         /// The dotted key path serde reached.
         key: String,
+        /// The parser's message.
+        message: String,
+    },
+    /// Not TOML or a value that fits no type, where the parser knows the line but not
+    /// the key.
+    #[error("config {origin}, line {line} (`{source_line}`): {message}")]
+    ParseAt {
+        /// The file or "built-in".
+        origin: String,
+        /// The line [1-based].
+        line: usize,
+        /// That line's text (trimmed, at most 80 characters).
+        source_line: String,
         /// The parser's message.
         message: String,
     },
@@ -104,6 +117,22 @@ pub enum MobilityModel {
     External,
 }
 
+/// A list of `[x_m, y_m]` points: exactly two numbers each (a third, say a height,
+/// is refused rather than dropped).
+fn xy_list<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<[f64; 2]>, D::Error> {
+    let raw: Vec<Vec<f64>> = Deserialize::deserialize(d)?;
+    raw.into_iter()
+        .enumerate()
+        .map(|(i, p)| match p[..] {
+            [x, y] => Ok([x, y]),
+            _ => Err(serde::de::Error::custom(format!(
+                "position {i} has {} numbers: each position is [x_m, y_m]",
+                p.len()
+            ))),
+        })
+        .collect()
+}
+
 /// What a vehicle does when the street it chose leaves the circle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -123,6 +152,7 @@ pub struct VehicleConfig {
     /// Mobility model.
     pub mobility: MobilityModel,
     /// Explicit positions for `static` mobility, one `[x_m, y_m]` per vehicle [m].
+    #[serde(deserialize_with = "xy_list")]
     pub positions: Vec<[f64; 2]>,
     /// Lowest speed [m/s].
     pub speed_min_mps: f64,
@@ -233,6 +263,7 @@ pub struct RsuConfig {
     /// explicit positions are given).
     pub count: u32,
     /// Explicit positions, one `[x_m, y_m]` per RSU [m]; empty means the default placement.
+    #[serde(deserialize_with = "xy_list")]
     pub positions: Vec<[f64; 2]>,
     /// How an RSU picks the contention window of its relays: `adaptive` (the
     /// density-aware rule of vehicles, from the RSU's own N_est; revised decision) or
@@ -689,21 +720,63 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("external-demo", include_str!("../config/external-demo.toml")),
 ];
 
+/// Largest scenario or sweep file read [bytes]: parsing takes tens of times the text.
+pub const MAX_FILE_BYTES: u64 = 4 << 20;
+
+/// Read a TOML file of at most [`MAX_FILE_BYTES`]: a regular file (not a FIFO, a device
+/// or a directory), valid UTF-8. Errors name the file and what is wrong, once.
+pub fn read_text_file(path: &Path) -> Result<String, ConfigError> {
+    use std::io::Read;
+    let io = |why: String| ConfigError::Io { path: path.display().to_string(), why };
+    let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
+    if !meta.is_file() {
+        let what = if meta.is_dir() { "a directory" } else { "not a regular file (a FIFO, socket or device)" };
+        return Err(io(format!("{what}: give a TOML file")));
+    }
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(io(format!("{} bytes: a scenario file is at most {} MiB", meta.len(), MAX_FILE_BYTES >> 20)));
+    }
+    let f = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+    let mut text = String::new();
+    // The size may change after the check: read no more than the limit.
+    f.take(MAX_FILE_BYTES + 1).read_to_string(&mut text).map_err(|e| io(e.to_string()))?;
+    if text.len() as u64 > MAX_FILE_BYTES {
+        return Err(io(format!("more than {} MiB: a scenario file is at most that", MAX_FILE_BYTES >> 20)));
+    }
+    Ok(text)
+}
+
+/// The serde path of a TOML error, or, when the parser failed before reaching a key
+/// (a malformed value such as an integer too large), the line and its text.
+pub(crate) fn toml_error(origin: &str, text: &str, e: serde_path_to_error::Error<toml::de::Error>) -> ConfigError {
+    let key = e.path().to_string();
+    let inner = e.into_inner();
+    if key.is_empty() || key == "." {
+        if let Some(span) = inner.span() {
+            let start = span.start.min(text.len());
+            let line = text.as_bytes()[..start].iter().filter(|&&b| b == b'\n').count() + 1;
+            let src = text.lines().nth(line - 1).unwrap_or("").trim();
+            return ConfigError::ParseAt {
+                origin: origin.to_string(),
+                line,
+                source_line: src.chars().take(80).collect(),
+                message: inner.message().trim().to_string(),
+            };
+        }
+    }
+    ConfigError::Parse { origin: origin.to_string(), key, message: inner.message().trim().to_string() }
+}
+
 impl Config {
     /// Parse TOML text; `origin` names the source in errors.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Config, ConfigError> {
         let de = toml::Deserializer::new(text);
-        serde_path_to_error::deserialize(de).map_err(|e| {
-            let key = e.path().to_string();
-            let inner = e.into_inner();
-            ConfigError::Parse { origin: origin.to_string(), key, message: inner.message().trim().to_string() }
-        })
+        serde_path_to_error::deserialize(de).map_err(|e| toml_error(origin, text, e))
     }
 
     /// Read and parse a TOML file (not yet validated).
     pub fn from_file(path: &Path) -> Result<Config, ConfigError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| ConfigError::Io { path: path.display().to_string(), source })?;
+        let text = read_text_file(path)?;
         Config::from_toml_str(&text, &path.display().to_string())
     }
 
@@ -713,6 +786,27 @@ impl Config {
             .iter()
             .find(|(n, _)| *n == name)
             .map(|(n, text)| Config::from_toml_str(text, n).expect("shipped presets parse"))
+    }
+
+    /// Why a valid config would measure no (beacon, receiver) pair at all, if it would:
+    /// fewer than 2 vehicles, or no beacon generated after the warm-up with its deadline
+    /// inside the run. Such runs are allowed (a 1-vehicle relay study reads the frame
+    /// counters), but `config --check` warns and `run` exits 3 with `blr` null.
+    pub fn measures_nothing(&self) -> Option<String> {
+        let vehicles = self.vehicles.count + self.vehicles.external.len() as u32;
+        if vehicles < 2 {
+            return Some(format!(
+                "the beacon loss rate needs at least 2 vehicles (vehicles.count + external = {vehicles}): there is no (beacon, receiver) pair to measure"
+            ));
+        }
+        if self.duration_s <= self.warmup_s + self.metrics.deadline_s {
+            return Some(format!(
+                "duration_s = {} does not exceed warmup_s + metrics.deadline_s = {} s: only beacons generated after the warm-up whose deadline falls inside the run are evaluated",
+                self.duration_s,
+                self.warmup_s + self.metrics.deadline_s
+            ));
+        }
+        None
     }
 
     /// Check every value against its allowed range; the first error names the key.
@@ -740,6 +834,7 @@ impl Config {
         }
         within("duration_s", self.duration_s, 0.001, 1e6)?;
         within("warmup_s", self.warmup_s, 0.0, self.duration_s)?;
+        within("metrics.deadline_s", self.metrics.deadline_s, 0.001, 3600.0)?;
 
         let a = &self.area;
         within("area.radius_m", a.radius_m, 1.0, 100_000.0)?;
@@ -829,6 +924,10 @@ impl Config {
         within_u("external.max_payload_bytes", x.max_payload_bytes, 1, MAX_AIR_BYTES)?;
         within_u("external.max_queued_payloads", x.max_queued_payloads, 1, 10_000)?;
 
+        // The MAC's windows first: the RSUs' fixed window is checked against cw_max.
+        within_u("mac.cw_max", self.mac.cw_max, 1, 65_535)?;
+        within_u("mac.cw_min_base", self.mac.cw_min_base, 0, self.mac.cw_max)?;
+
         let r = &self.rsus;
         within_u("rsus.count", r.count, 0, 10_000)?;
         if !r.positions.is_empty() {
@@ -897,6 +996,13 @@ impl Config {
             within(&format!("rate_game.rates_hz[{i}]"), hz, 0.01, 1000.0)?;
         }
         within("rate_game.initial_rate_hz", rg.initial_rate_hz, 0.01, 1000.0)?;
+        if self.mechanisms.rate_game && !rg.rates_hz.contains(&rg.initial_rate_hz) {
+            return Err(range_err(
+                "rate_game.initial_rate_hz",
+                rg.initial_rate_hz,
+                format!("must be one of rate_game.rates_hz = {:?} (the game's strategies)", rg.rates_hz),
+            ));
+        }
         within("rate_game.w_f", rg.w_f, -1e6, 1e6)?;
         within("rate_game.w_c", rg.w_c, -1e6, 1e6)?;
         pos("rate_game.n_scale", rg.n_scale)?;

@@ -16,6 +16,7 @@
 // Units are written in brackets, `[dBm]`, `[s]`: they are not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
+pub mod budget;
 pub mod channel;
 pub mod config;
 pub mod driver;

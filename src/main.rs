@@ -14,6 +14,11 @@ use v2x_emu::output::{write_outputs, Summary};
 use v2x_emu::ros2::Discovery;
 use v2x_emu::scenario::Scenario;
 
+/// Every allocation is counted and bounded (see `budget`): a forged DDS sample that
+/// claims gigabytes is refused instead of taking the host's memory.
+#[global_allocator]
+static GUARD: v2x_emu::budget::Guard = v2x_emu::budget::Guard;
+
 #[derive(Parser)]
 #[command(
     name = "v2x-emu",
@@ -43,6 +48,28 @@ enum Cmd {
     Sweep(SweepArgs),
     /// Draw the scenario: circle, streets, RSUs and vehicles at t = 0.
     Layout(LayoutArgs),
+    /// Print a user-facing topic as JSON lines (/clock, /v2x/<node>/rx,
+    /// /v2x/<node>/state, /v2x/channel/stats), as `ros2 topic echo` would.
+    Echo(EchoArgs),
+}
+
+#[derive(Args)]
+struct EchoArgs {
+    /// The topic, e.g. /v2x/veh_0/rx.
+    topic: String,
+    /// Stop after this many messages.
+    #[arg(long, default_value_t = u64::MAX)]
+    count: u64,
+    /// Stop after this long [s].
+    #[arg(long, default_value_t = 3600.0)]
+    timeout: f64,
+    /// DDS discovery range; default from ROS_AUTOMATIC_DISCOVERY_RANGE, else localhost.
+    #[arg(long, value_enum)]
+    discovery: Option<DiscoveryArg>,
+    /// DDS Security enclave (with ROS_SECURITY_ENABLE=true); default
+    /// ROS_SECURITY_ENCLAVE_OVERRIDE, else /v2x_emu.
+    #[arg(long)]
+    enclave: Option<String>,
 }
 
 #[derive(Args)]
@@ -104,6 +131,21 @@ struct ScenarioArgs {
     /// Override the master seed.
     #[arg(long)]
     seed: Option<u64>,
+    /// The memory a run may use [GB]; default 80 % of what the host has available. A
+    /// run whose estimate is larger is refused before it starts.
+    #[arg(long)]
+    max_memory_gb: Option<f64>,
+}
+
+/// Refuse a run that cannot fit before it starts, and bound the allocator for it.
+fn check_memory(sc: &Scenario, hosting: v2x_emu::budget::Hosting, max_gb: Option<f64>) -> Result<()> {
+    let max = match max_gb {
+        None => None,
+        Some(g) if g.is_finite() && g > 0.0 && g <= 1e6 => Some((g * (1u64 << 30) as f64) as u64),
+        Some(g) => bail!("--max-memory-gb {g}: allowed range is (0, 1e6]"),
+    };
+    v2x_emu::budget::check(&v2x_emu::budget::estimate(sc, hosting), max)?;
+    Ok(())
 }
 
 impl ScenarioArgs {
@@ -171,6 +213,14 @@ struct Ros2Args {
     /// Fault injection (tests): every node loses the first copy of every N-th answer.
     #[arg(long, hide = true)]
     fault_drop_every: Option<u64>,
+    /// ros2: DDS Security enclave (with ROS_SECURITY_ENABLE=true and
+    /// ROS_SECURITY_KEYSTORE); default ROS_SECURITY_ENCLAVE_OVERRIDE, else /v2x_emu.
+    #[arg(long)]
+    enclave: Option<String>,
+    /// Fault injection (tests): NODE@SECONDS sends that node a forged step (as a
+    /// spoofing DDS peer would) at its first step from then on.
+    #[arg(long, hide = true)]
+    fault_forge: Option<String>,
 }
 
 #[derive(Args)]
@@ -229,6 +279,10 @@ struct NodesArgs {
     /// DDS discovery range; default from ROS_AUTOMATIC_DISCOVERY_RANGE, else localhost.
     #[arg(long, value_enum)]
     discovery: Option<DiscoveryArg>,
+    /// DDS Security enclave (with ROS_SECURITY_ENABLE=true and ROS_SECURITY_KEYSTORE);
+    /// default ROS_SECURITY_ENCLAVE_OVERRIDE, else /v2x_emu.
+    #[arg(long)]
+    enclave: Option<String>,
     /// Only errors.
     #[arg(long, short)]
     quiet: bool,
@@ -271,12 +325,19 @@ struct ConfigArgs {
 }
 
 fn main() {
+    // Until a run's estimate says otherwise, no single allocation over 1 GiB: nothing
+    // before a run needs one, and a forged DDS sample must not get one.
+    v2x_emu::budget::set_bounds(1 << 30, u64::MAX);
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
         // RustDDS logs harmless errors when it leaves multicast groups of interfaces that
-        // are already gone (containers, namespaces at teardown): udp_listener is off.
+        // are already gone (containers, namespaces at teardown): udp_listener is off. Its
+        // message receiver logs one line per bad packet, at whatever rate a foreign peer
+        // sends them (unprotected messages in a secured domain, undecodable
+        // submessages): off too; v2x-emu counts and logs what reaches its protocol,
+        // rate-limited. RUST_LOG brings them back.
         .unwrap_or_else(|_| {
             tracing_subscriber::EnvFilter::new(
-                "warn,rustdds=error,rustdds::network::udp_listener=off,ros2_client=error",
+                "warn,rustdds=error,rustdds::network::udp_listener=off,rustdds::rtps::message_receiver=off,ros2_client=error",
             )
         });
     tracing_subscriber::fmt()
@@ -285,6 +346,29 @@ fn main() {
         .with_ansi(std::io::stderr().is_terminal())
         .init();
     let cli = Cli::parse();
+    // DDS Security, SROS2-style, for every command that speaks DDS.
+    let enclave = match &cli.cmd {
+        Cmd::Run(a) if a.transport == TransportArg::Ros2 => Some(a.ros2.enclave.as_deref()),
+        Cmd::Channel(a) => Some(a.ros2.enclave.as_deref()),
+        Cmd::Nodes(a) => Some(a.enclave.as_deref()),
+        Cmd::Echo(a) => Some(a.enclave.as_deref()),
+        Cmd::Bench(a) if a.transport != BenchTransport::Direct => Some(None),
+        _ => None,
+    };
+    if let Some(enclave) = enclave {
+        match v2x_emu::ros2::security_from_env(enclave) {
+            Ok(sec) => {
+                if let Some(s) = &sec {
+                    eprintln!("DDS Security on: enclave {} of keystore {}", s.enclave, s.keystore.display());
+                }
+                v2x_emu::ros2::set_security(sec);
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                std::process::exit(2);
+            }
+        }
+    }
     let r = match cli.cmd {
         Cmd::Run(a) => cmd_run(a),
         Cmd::Channel(a) => cmd_channel(a),
@@ -293,6 +377,7 @@ fn main() {
         Cmd::Config(a) => cmd_config(a),
         Cmd::Sweep(a) => cmd_sweep(a),
         Cmd::Layout(a) => cmd_layout(a),
+        Cmd::Echo(a) => cmd_echo(a),
     };
     if let Err(e) = r {
         eprintln!("error: {e:#}");
@@ -336,6 +421,10 @@ impl Ros2Args {
         let mut o = Ros2Options::new(pace, domain_id, discovery_from(self.discovery, env_discovery));
         o.node_timeout = secs("--node-timeout", self.node_timeout, 3600.0)?;
         o.start_timeout = secs("--start-timeout", self.start_timeout, 3600.0)?;
+        // The channel's own start timeout covers waiting for nodes; this covers a hang
+        // inside DDS before it can run.
+        let first_pose = if sc.vehicles > sc.emulated { sc.external.first_pose_timeout_s } else { 0.0 };
+        v2x_emu::ros2::start_watchdog(o.start_timeout + std::time::Duration::from_secs_f64(60.0 + first_pose));
         o.loss_timeout = secs("--loss-timeout", self.loss_timeout, 3600.0)?;
         if self.loss_timeout < 0.5 {
             bail!("--loss-timeout {}: allowed range is [0.5, 3600] s (heartbeats come every 0.2 s)", self.loss_timeout);
@@ -367,6 +456,15 @@ impl Ros2Args {
             }
         };
         o.drop_every = self.fault_drop_every;
+        o.forge = match &self.fault_forge {
+            None => None,
+            Some(spec) => {
+                let (name, at) = spec.split_once('@').context("--fault-forge expects NODE@SECONDS")?;
+                let id = sc.node_id(name).with_context(|| format!("--fault-forge: unknown node `{name}`"))?;
+                let at: f64 = at.parse().context("--fault-forge: SECONDS is not a number")?;
+                Some((id, v2x_emu::time::SimTime::from_secs_f64(at)))
+            }
+        };
         Ok(o)
     }
 }
@@ -395,12 +493,11 @@ fn finish_run(
 ) -> Result<()> {
     let summary = match out {
         Some(dir) => {
-            let s = write_outputs(dir, &result)?;
-            v2x_emu::record::write(dir, &result.scenario, &result.inputs, result.end(), result.partial)?;
+            let mut extra = Vec::new();
             if let Some(ts) = &transport_stats {
-                std::fs::write(dir.join("transport.json"), serde_json::to_string_pretty(ts)? + "\n")?;
+                extra.push(("transport.json", (serde_json::to_string_pretty(ts)? + "\n").into_bytes()));
             }
-            s
+            write_outputs(dir, &result, extra)?
         }
         None => Summary::of(&result),
     };
@@ -413,9 +510,39 @@ fn finish_run(
     if let Some(e) = failure {
         bail!("{e} (outputs gathered so far written, marked partial)");
     }
+    if result.tainted {
+        let ts = transport_stats.as_ref();
+        eprintln!(
+            "error: the run is tainted: nodes acted on forged steps ({} answers to steps never sent, {} steps conflicting with one acted on; {} forged downlinks dropped); its outputs are written, marked \"tainted\": true, and must not be used",
+            ts.map_or(0, |t| t.answers_to_unsent_steps),
+            ts.map_or(0, |t| t.node_anomalies),
+            ts.map_or(0, |t| t.forged_downlinks)
+        );
+        std::process::exit(4);
+    }
     if result.partial {
         eprintln!("run interrupted at {:.3} s simulated; outputs marked partial", result.simulated_s);
         std::process::exit(130);
+    }
+    nothing_measured(&summary)?;
+    Ok(())
+}
+
+/// A run in which no (beacon, receiver) pair was evaluated measured nothing: say why and
+/// exit 3 (the outputs are written, with `blr` null), never report success.
+fn nothing_measured(s: &Summary) -> Result<()> {
+    if s.pairs.intended == 0 {
+        eprintln!(
+            "error: nothing was measured: no (beacon, receiver) pair was evaluated ({} beacons generated after the warm-up with their deadline inside the run, {} vehicles); blr is null",
+            s.pairs.beacons_evaluated, s.vehicles
+        );
+        std::process::exit(3);
+    }
+    if s.awareness.pairs.intended == 0 {
+        eprintln!(
+            "warning: no pair within the awareness range ({} m): awareness.blr is null; the area-wide BLR is measured",
+            s.awareness.range_m.unwrap_or(0.0)
+        );
     }
     Ok(())
 }
@@ -462,6 +589,17 @@ fn cmd_run(a: RunArgs) -> Result<()> {
     }
     let config = a.scenario.load()?;
     let sc = Arc::new(Scenario::new(&config)?);
+    let hosting = match a.transport {
+        TransportArg::Direct => v2x_emu::budget::Hosting::Direct,
+        TransportArg::Ros2 => v2x_emu::budget::Hosting::Ros2 { hosted: sc.nodes() },
+    };
+    check_memory(&sc, hosting, a.scenario.max_memory_gb)?;
+    if let Some(why) = config.measures_nothing() {
+        eprintln!("warning: this run will measure nothing ({why}); it will exit 3 with blr null");
+    }
+    if let Some(dir) = &a.out {
+        v2x_emu::output::prepare_dir(dir)?;
+    }
     if a.transport == TransportArg::Direct && sc.vehicles > sc.emulated {
         bail!(
             "the scenario has external vehicles ({}): they are driven by ROS 2 stacks, so they need --transport ros2 with a paced run (--pace realtime); the direct transport runs them only as the replay of a recorded run (--replay DIR)",
@@ -513,10 +651,12 @@ fn cmd_replay(dir: &std::path::Path, a: &RunArgs) -> Result<()> {
     }
     let rec = v2x_emu::record::load(dir)?;
     let sc = Arc::new(Scenario::new(&rec.config)?);
+    check_memory(&sc, v2x_emu::budget::Hosting::Direct, None)?;
     let out = a.out.clone().unwrap_or_else(|| dir.join("replay"));
     if out.canonicalize().ok() == dir.canonicalize().ok() {
         bail!("--out {}: a replay must not overwrite the run it replays", out.display());
     }
+    v2x_emu::output::prepare_dir(&out)?;
     let stop = stop_on_signals("stopping the replay");
     let bar = progress_bar(a.quiet, rec.end.as_secs_f64());
     let inputs = rec.inputs.len();
@@ -532,8 +672,7 @@ fn cmd_replay(dir: &std::path::Path, a: &RunArgs) -> Result<()> {
     if stop.load(Ordering::Relaxed) {
         bail!("replay interrupted: nothing written");
     }
-    let summary = write_outputs(&out, &result)?;
-    v2x_emu::record::write(&out, &result.scenario, &result.inputs, result.end(), result.partial)?;
+    let summary = write_outputs(&out, &result, Vec::new())?;
     if !a.quiet {
         println!("{}", summary.human());
         println!("  outputs in {}", out.display());
@@ -563,6 +702,10 @@ fn cmd_replay(dir: &std::path::Path, a: &RunArgs) -> Result<()> {
 fn cmd_channel(a: ChannelArgs) -> Result<()> {
     let config = a.scenario.load()?;
     let sc = Arc::new(Scenario::new(&config)?);
+    check_memory(&sc, v2x_emu::budget::Hosting::Ros2 { hosted: 0 }, a.scenario.max_memory_gb)?;
+    if let Some(dir) = &a.out {
+        v2x_emu::output::prepare_dir(dir)?;
+    }
     let mut opts = a.ros2.options(&sc)?;
     let run_id = opts.run_id.clone().unwrap_or_else(ros2::wire::new_run_id);
     opts.run_id = Some(run_id.clone());
@@ -614,6 +757,12 @@ fn cmd_nodes(a: NodesArgs) -> Result<()> {
 }
 
 fn cmd_bench(a: BenchArgs) -> Result<()> {
+    if a.repeat == 0 || a.repeat > 1000 {
+        bail!("--repeat {}: allowed range is [1, 1000]", a.repeat);
+    }
+    if !(a.duration.is_finite() && a.duration > 1.0 && a.duration <= 3600.0) {
+        bail!("--duration {}: allowed range is (1, 3600] s", a.duration);
+    }
     let scenario = |v: u32, r: f64| -> Result<Arc<Scenario>> {
         let mut c = Config::default();
         c.vehicles.count = v;
@@ -814,9 +963,13 @@ fn bench_processes(
 
 fn cmd_sweep(a: SweepArgs) -> Result<()> {
     use v2x_emu::sweep::{self, SweepConfig};
+    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    if jobs == 0 || jobs > 1024 {
+        bail!("--jobs {jobs}: allowed range is [1, 1024]");
+    }
     let (sw, origin_dir) = match &a.config {
         Some(p) => {
-            let text = std::fs::read_to_string(p).with_context(|| format!("cannot read sweep file {}", p.display()))?;
+            let text = v2x_emu::config::read_text_file(p)?;
             (SweepConfig::from_toml_str(&text, &p.display().to_string())?, p.parent().map(|d| d.to_path_buf()))
         }
         None => {
@@ -832,7 +985,6 @@ fn cmd_sweep(a: SweepArgs) -> Result<()> {
         (None, Some(name)) => Config::preset(name).with_context(|| format!("unknown preset `{name}`"))?,
         (None, None) => Config::default(),
     };
-    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
     let stop = Arc::new(AtomicBool::new(false));
     {
         let stop = stop.clone();
@@ -884,11 +1036,12 @@ fn cmd_sweep(a: SweepArgs) -> Result<()> {
     }
     let figs = sweep::figures(&results, &sw, &a.out.join("figures"))?;
     println!(
-        "sweep: {} runs ({} computed, {} reused, {} stale recomputed) on {} threads in {:.1} s; {} figures (PNG and SVG) in {}",
+        "sweep: {} runs ({} computed, {} reused, {} stale recomputed, {} edited recomputed) on {} threads in {:.1} s; {} figures (PNG and SVG) in {}",
         report.total,
         report.computed,
         report.reused,
         report.stale,
+        report.edited,
         jobs,
         t0.elapsed().as_secs_f64(),
         figs.len(),
@@ -896,6 +1049,18 @@ fn cmd_sweep(a: SweepArgs) -> Result<()> {
     );
     println!("  tidy CSVs: {} and {}", a.out.join("runs.csv").display(), a.out.join("summary.csv").display());
     println!("  rerun a point alone: v2x-emu run --transport direct --config {}/points/<key>.toml", a.out.display());
+    Ok(())
+}
+
+fn cmd_echo(a: EchoArgs) -> Result<()> {
+    let (domain_id, env_discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;
+    let timeout = secs("--timeout", a.timeout, 1e6)?;
+    let stop = stop_on_signals("stopping");
+    let n =
+        ros2::echo(&a.topic, a.count, timeout, domain_id, discovery_from(a.discovery, env_discovery), stop, |line| {
+            println!("{line}")
+        })?;
+    eprintln!("echo: {n} messages on {}", a.topic);
     Ok(())
 }
 
@@ -936,8 +1101,21 @@ fn cmd_config(a: ConfigArgs) -> Result<()> {
     }
     if let Some(path) = a.check {
         let c = Config::from_file(&path)?;
-        Scenario::new(&c)?;
-        println!("{}: ok", path.display());
+        let sc = Scenario::new(&c)?;
+        let direct = v2x_emu::budget::estimate(&sc, v2x_emu::budget::Hosting::Direct);
+        let ros2 = v2x_emu::budget::estimate(&sc, v2x_emu::budget::Hosting::Ros2 { hosted: sc.nodes() });
+        v2x_emu::budget::check(&ros2.clone(), None)
+            .or_else(|_| v2x_emu::budget::check(&direct, None))
+            .with_context(|| format!("{}", path.display()))?;
+        println!(
+            "{}: ok; a run needs about {} on the direct transport, {} on ros2 in one process",
+            path.display(),
+            v2x_emu::budget::human(direct.total()),
+            v2x_emu::budget::human(ros2.total())
+        );
+        if let Some(why) = c.measures_nothing() {
+            eprintln!("warning: this run would measure nothing ({why}); `run` would exit 3 with blr null");
+        }
         return Ok(());
     }
     let c = match a.preset {

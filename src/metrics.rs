@@ -53,9 +53,13 @@ pub struct Histogram {
 }
 
 impl Histogram {
-    /// Bins of `res` up to `max` (longer values go to an overflow bin).
+    /// At most this many bins: a longer range gets a coarser resolution.
+    pub const MAX_BINS: u64 = 1 << 20;
+
+    /// Bins of `res` up to `max` (longer values go to an overflow bin); the resolution
+    /// is coarsened to keep at most [`Histogram::MAX_BINS`] bins (8 MiB).
     pub fn new(res: SimDuration, max: SimDuration) -> Histogram {
-        let res_ns = res.as_nanos().max(1);
+        let res_ns = res.as_nanos().max(1).max(max.as_nanos().div_ceil(Self::MAX_BINS - 1));
         let n = (max.as_nanos() / res_ns + 1) as usize;
         Histogram { res_ns, bins: vec![0; n], overflow: 0, count: 0, sum_ns: 0, max_ns: 0 }
     }
@@ -70,6 +74,10 @@ impl Histogram {
         self.count += 1;
         self.sum_ns += ns as u128;
         self.max_ns = self.max_ns.max(ns);
+    }
+    /// Its resolution [ns].
+    pub fn resolution_ns(&self) -> u64 {
+        self.res_ns
     }
     /// Values added.
     pub fn count(&self) -> u64 {
@@ -139,8 +147,26 @@ struct BeaconRec {
     gen: SimTime,
     sent: bool,
     /// The state of each (this beacon, vehicle) pair while its cause can still change;
-    /// empty once the beacon is past its deadline (or not evaluated).
+    /// empty if the beacon is not evaluated.
     pairs: Vec<u8>,
+    /// Delay of each pair delivered so far (receiver, delay): counted when the beacon
+    /// closes at its deadline, so that an interrupted run can leave out (censor) the
+    /// beacons whose deadline it did not reach.
+    delivered: Vec<(u32, SimDuration)>,
+}
+
+/// A vehicle's beacons whose deadline has not passed: msg ids `base..base + open.len()`.
+/// Closed beacons are counted and dropped, so memory does not grow with time.
+#[derive(Debug, Clone, Default)]
+struct BeaconLog {
+    base: u32,
+    open: std::collections::VecDeque<BeaconRec>,
+}
+
+impl BeaconLog {
+    fn get_mut(&mut self, msg_id: u32) -> Option<&mut BeaconRec> {
+        msg_id.checked_sub(self.base).and_then(|k| self.open.get_mut(k as usize))
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -236,9 +262,9 @@ pub struct Metrics {
     deadline: SimDuration,
     budget: SimDuration,
     awareness_m: Option<f64>,
-    beacons: Vec<Vec<BeaconRec>>,
-    /// Per vehicle, records before this index are past their deadline.
-    open_from: Vec<usize>,
+    beacons: Vec<BeaconLog>,
+    /// Beacons generated but never put on air, among those closed.
+    never_sent: u64,
     /// Delay of delivered pairs.
     pub delay: Histogram,
     prr_bin_m: f64,
@@ -400,7 +426,6 @@ impl Metrics {
     pub fn new(sc: &Scenario) -> Metrics {
         let v = sc.vehicles as usize;
         let n = sc.nodes() as usize;
-        let windows = (sc.end.as_nanos() / sc.cbr_window.as_nanos().max(1) + 1) as usize;
         Metrics {
             vehicles: sc.vehicles,
             warmup: sc.warmup,
@@ -408,8 +433,8 @@ impl Metrics {
             deadline: sc.deadline,
             budget: sc.latency_budget,
             awareness_m: sc.awareness_range_m,
-            beacons: vec![Vec::new(); v],
-            open_from: vec![0; v],
+            beacons: vec![BeaconLog::default(); v],
+            never_sent: 0,
             delay: Histogram::new(SimDuration::from_micros(1), sc.deadline),
             prr_bin_m: sc.prr_bin_m,
             prr: Vec::new(),
@@ -421,12 +446,16 @@ impl Metrics {
             frames: FrameCounts::default(),
             cw_sum: 0,
             cw_n: 0,
-            busy: vec![BusyMeter { since: None, total_ns: 0, windows: vec![0; windows] }; n],
+            busy: vec![BusyMeter { since: None, total_ns: 0, windows: Vec::new() }; n],
             cbr_window: sc.cbr_window,
             last_info: vec![None; v * v],
             ipg: Histogram::new(SimDuration::from_micros(100), SimDuration::from_secs_f64(60.0)),
             peak_aoi: Histogram::new(SimDuration::from_micros(100), SimDuration::from_secs_f64(60.0)),
-            states: Vec::new(),
+            // Exactly the samples a complete run delivers (one per node per interval), so
+            // the vector never doubles past what the time series needs.
+            states: Vec::with_capacity(
+                n.saturating_mul((sc.end.as_nanos() / sc.state_interval.as_nanos().max(1)) as usize + 1).min(1 << 28),
+            ),
             generated_in_window: 0,
             anomalies: 0,
             down: vec![false; v],
@@ -480,8 +509,8 @@ impl Metrics {
             return;
         }
         self.close_past_deadline(s as usize, g);
-        let list = &mut self.beacons[s as usize];
-        if msg_id as usize != list.len() {
+        let log = &self.beacons[s as usize];
+        if msg_id as u64 != log.base as u64 + log.open.len() as u64 {
             self.anomalies += 1;
             return;
         }
@@ -493,55 +522,70 @@ impl Metrics {
         if evaluated {
             pairs = vec![P_NONE; v];
             pairs[s as usize] = 0;
-            let mut area = v.saturating_sub(1) as u64;
             for (j, _) in self.down.iter().enumerate().filter(|(j, d)| **d && *j != s as usize) {
                 pairs[j] = 0;
-                area -= 1;
             }
-            let mut in_range = area;
             if let Some(range) = self.awareness_m {
                 let (xs, ys) = positions[s as usize];
-                in_range = 0;
                 for (j, &(x, y)) in positions.iter().take(v).enumerate() {
                     if j != s as usize && !self.down[j] && (x - xs).hypot(y - ys) <= range {
                         pairs[j] |= IN_RANGE;
-                        in_range += 1;
                     }
                 }
             } else {
                 pairs.iter_mut().filter(|p| **p != 0).for_each(|p| *p |= IN_RANGE);
             }
-            self.pairs.beacons_evaluated += 1;
-            self.pairs.intended += area;
-            self.awareness.beacons_evaluated += 1;
-            self.awareness.intended += in_range;
         }
-        list.push(BeaconRec { gen: g, sent: false, pairs });
+        self.beacons[s as usize].open.push_back(BeaconRec { gen: g, sent: false, pairs, delivered: Vec::new() });
     }
 
-    /// Attribute a cause to every lost pair of vehicle `s`'s beacons whose deadline
-    /// passed before `now` (receptions up to the deadline have all been seen).
+    /// Close vehicle `s`'s beacons whose deadline passed before `now` (receptions up
+    /// to the deadline have all been seen): count their pairs, delays and causes, and
+    /// drop them.
     fn close_past_deadline(&mut self, s: usize, now: SimTime) {
-        let list = &mut self.beacons[s];
-        let mut k = self.open_from[s];
-        while k < list.len() && list[k].gen + self.deadline < now {
-            let r = &mut list[k];
-            for &p in &r.pairs {
-                let cause = match p & !IN_RANGE {
-                    0 | P_DELIVERED => continue,
-                    P_NONE if !r.sent => &mut self.causes.never_sent,
-                    P_NONE => &mut self.causes.late,
-                    P_BELOW_SNR => &mut self.causes.below_snr,
-                    P_HALF_DUPLEX => &mut self.causes.half_duplex,
-                    P_RECEIVER_BUSY => &mut self.causes.receiver_busy,
-                    _ => &mut self.causes.sinr_collision,
-                };
-                *cause += 1;
-            }
-            r.pairs = Vec::new();
-            k += 1;
+        while self.beacons[s].open.front().is_some_and(|r| r.gen + self.deadline < now) {
+            let log = &mut self.beacons[s];
+            let Some(r) = log.open.pop_front() else { break };
+            log.base += 1;
+            self.close(r);
         }
-        self.open_from[s] = k;
+    }
+
+    fn close(&mut self, r: BeaconRec) {
+        self.never_sent += !r.sent as u64;
+        if r.pairs.is_empty() {
+            return;
+        }
+        self.pairs.beacons_evaluated += 1;
+        self.awareness.beacons_evaluated += 1;
+        for &p in &r.pairs {
+            let state = p & !IN_RANGE;
+            if state == 0 {
+                continue;
+            }
+            self.pairs.intended += 1;
+            self.awareness.intended += (p & IN_RANGE != 0) as u64;
+            let cause = match state {
+                P_DELIVERED => continue,
+                P_NONE if !r.sent => &mut self.causes.never_sent,
+                P_NONE => &mut self.causes.late,
+                P_BELOW_SNR => &mut self.causes.below_snr,
+                P_HALF_DUPLEX => &mut self.causes.half_duplex,
+                P_RECEIVER_BUSY => &mut self.causes.receiver_busy,
+                _ => &mut self.causes.sinr_collision,
+            };
+            *cause += 1;
+        }
+        for &(j, delay) in &r.delivered {
+            let in_budget = delay <= self.budget;
+            self.delay.add(delay);
+            self.pairs.delivered += 1;
+            self.pairs.delivered_in_budget += in_budget as u64;
+            if r.pairs[j as usize] & IN_RANGE != 0 {
+                self.awareness.delivered += 1;
+                self.awareness.delivered_in_budget += in_budget as u64;
+            }
+        }
     }
 
     /// A frame went on air; `cw` is the window its backoff was drawn from [slots].
@@ -561,7 +605,7 @@ impl Metrics {
         if f.kind == FrameKind::Beacon && tx < self.vehicles {
             self.cw_sum += cw as u64;
             self.cw_n += 1;
-            if let Some(r) = self.beacons.get_mut(f.origin as usize).and_then(|l| l.get_mut(f.msg_id as usize)) {
+            if let Some(r) = self.beacons.get_mut(f.origin as usize).and_then(|l| l.get_mut(f.msg_id)) {
                 r.sent = true;
             }
         }
@@ -610,7 +654,7 @@ impl Metrics {
             return;
         }
         let ju = j as usize;
-        if let Some(r) = self.beacons[f.origin as usize].get_mut(f.msg_id as usize) {
+        if let Some(r) = self.beacons[f.origin as usize].get_mut(f.msg_id) {
             if let Some(p) = r.pairs.get_mut(ju).filter(|_| t <= r.gen + self.deadline) {
                 let state = *p & !IN_RANGE;
                 if state != 0 && state != P_DELIVERED {
@@ -624,15 +668,7 @@ impl Metrics {
                     };
                     *p = (*p & IN_RANGE) | new.max(state);
                     if new == P_DELIVERED {
-                        let delay = t - r.gen;
-                        let in_budget = delay <= self.budget;
-                        self.delay.add(delay);
-                        self.pairs.delivered += 1;
-                        self.pairs.delivered_in_budget += in_budget as u64;
-                        if *p & IN_RANGE != 0 {
-                            self.awareness.delivered += 1;
-                            self.awareness.delivered_in_budget += in_budget as u64;
-                        }
+                        r.delivered.push((j, t - r.gen));
                     }
                 }
             }
@@ -677,7 +713,14 @@ impl Metrics {
 
     /// Close open intervals at the end of the run, and attribute the causes of every
     /// pair still open.
+    ///
+    /// `end` is where the run ended: the scenario's end, or earlier when it was
+    /// interrupted. Every time-based metric (CBR, beacon rate, the windows) then covers
+    /// [warmup, end), and the beacons whose deadline lies beyond `end` are left out
+    /// (censored) rather than counted lost. Call it once.
     pub fn finish(&mut self, end: SimTime) {
+        self.end = self.end.min(end);
+        let end = self.end;
         for m in &mut self.busy {
             if let Some(s) = m.since.take() {
                 add_busy(m, s, end, self.warmup, self.end, self.cbr_window);
@@ -685,7 +728,18 @@ impl Metrics {
             }
         }
         for s in 0..self.beacons.len() {
-            self.close_past_deadline(s, SimTime::MAX);
+            // Deadline within the run: every reception up to it was seen.
+            while self.beacons[s].open.front().is_some_and(|r| r.gen + self.deadline <= end) {
+                let log = &mut self.beacons[s];
+                let Some(r) = log.open.pop_front() else { break };
+                log.base += 1;
+                self.close(r);
+            }
+            // Past the end (not evaluated), or censored: open when an interrupted run
+            // stopped. Only whether they went on air is counted.
+            let log = &mut self.beacons[s];
+            self.never_sent += log.open.iter().filter(|r| !r.sent).count() as u64;
+            log.open.clear();
         }
         let stale_after = self.stale_after;
         for e in &mut self.external {
@@ -730,9 +784,10 @@ impl Metrics {
         DelayStats::of(&self.peak_aoi)
     }
 
-    /// Beacons generated but never put on air (all, not only evaluated).
+    /// Beacons generated but never put on air (all, not only evaluated), among those
+    /// closed (all of them after [`Metrics::finish`]).
     pub fn never_sent(&self) -> u64 {
-        self.beacons.iter().flatten().filter(|r| !r.sent).count() as u64
+        self.never_sent
     }
 
     /// The cause of every lost area-wide pair whose deadline has passed (all of them
@@ -787,7 +842,7 @@ impl Metrics {
             .busy
             .iter()
             .take(self.vehicles as usize)
-            .flat_map(|m| m.windows[range.clone()].iter().copied())
+            .flat_map(|m| range.clone().map(|k| m.windows.get(k).copied().unwrap_or(0)))
             .collect();
         if xs.is_empty() {
             return None;
@@ -804,7 +859,10 @@ impl Metrics {
         let w = self.cbr_window.as_nanos().max(1) as f64;
         let n = (self.end.as_nanos() / self.cbr_window.as_nanos().max(1)) as usize;
         (0..n)
-            .map(|k| self.busy.iter().take(v).map(|m| m.windows[k] as f64 / w).sum::<f64>() / v.max(1) as f64)
+            .map(|k| {
+                self.busy.iter().take(v).map(|m| m.windows.get(k).copied().unwrap_or(0) as f64 / w).sum::<f64>()
+                    / v.max(1) as f64
+            })
             .collect()
     }
 
@@ -871,30 +929,27 @@ impl Metrics {
     }
 
     /// The time series, in (time, node) order, with the CBR of the preceding window.
-    pub fn state_rows(&self, name: impl Fn(NodeId) -> String) -> Vec<StateRow> {
+    pub fn state_rows<'a>(&'a self, name: impl Fn(NodeId) -> String + 'a) -> impl Iterator<Item = StateRow> + 'a {
         let rows = self.sorted_states();
         let w = self.cbr_window.as_nanos().max(1);
-        rows.into_iter()
-            .map(|&(j, s)| {
-                let k = s.t.as_nanos() / w;
-                let cbr = (k >= 1 && s.t.as_nanos() % w == 0)
-                    .then(|| self.busy[j as usize].windows.get(k as usize - 1))
-                    .flatten()
-                    .map(|&b| b as f64 / w as f64);
-                StateRow {
-                    t_s: s.t.as_secs_f64(),
-                    node: name(j),
-                    kind: if j < self.vehicles { "vehicle" } else { "rsu" },
-                    n_est: s.n_est,
-                    cw: s.cw,
-                    beacon_rate_hz: s.beacon_rate_hz,
-                    tx_power_dbm: s.tx_power_dbm,
-                    queue_len: s.queue_len,
-                    dropped: s.dropped,
-                    cbr,
-                }
-            })
-            .collect()
+        rows.into_iter().map(move |&(j, s)| {
+            let k = s.t.as_nanos() / w;
+            let cbr = (k >= 1 && s.t.as_nanos() % w == 0 && s.t <= self.end)
+                .then(|| self.busy[j as usize].windows.get(k as usize - 1).copied().unwrap_or(0))
+                .map(|b| b as f64 / w as f64);
+            StateRow {
+                t_s: s.t.as_secs_f64(),
+                node: name(j),
+                kind: if j < self.vehicles { "vehicle" } else { "rsu" },
+                n_est: s.n_est,
+                cw: s.cw,
+                beacon_rate_hz: s.beacon_rate_hz,
+                tx_power_dbm: s.tx_power_dbm,
+                queue_len: s.queue_len,
+                dropped: s.dropped,
+                cbr,
+            }
+        })
     }
 }
 
@@ -908,9 +963,10 @@ fn add_busy(m: &mut BusyMeter, s: SimTime, e: SimTime, warmup: SimTime, end: Sim
     while t < e {
         let k = (t / w) as usize;
         let next = ((k as u64 + 1) * w).min(e);
-        if let Some(slot) = m.windows.get_mut(k) {
-            *slot += next - t;
+        if m.windows.len() <= k {
+            m.windows.resize(k + 1, 0);
         }
+        m.windows[k] += next - t;
         t = next;
     }
 }

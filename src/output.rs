@@ -95,6 +95,9 @@ pub struct Summary {
     pub transport: &'static str,
     /// The run stopped before its end; metrics cover what was simulated.
     pub partial: bool,
+    /// A protocol anomaly (a forged step acted on) may have changed the results: do not
+    /// use them (`transport.json` counts what happened).
+    pub tainted: bool,
     /// Simulated time reached [s].
     pub simulated_s: f64,
     /// Mechanisms on.
@@ -171,6 +174,7 @@ impl Summary {
             seed: sc.seed,
             transport: r.transport.name(),
             partial: r.partial,
+            tainted: r.tainted,
             simulated_s: r.simulated_s,
             mechanisms: MechanismFlags {
                 adaptive_cw: mech.adaptive_cw,
@@ -330,31 +334,126 @@ struct CdfRow {
     cdf: f64,
 }
 
-/// Write `summary.json`, `delay_cdf.csv`, `prr_distance.csv` and `timeseries.csv`.
-pub fn write_outputs(dir: &Path, r: &RunResult) -> anyhow::Result<Summary> {
+/// Every file a run may write into its output directory; one not written by this run
+/// is removed, so nothing of an earlier run is left beside the new outputs.
+pub const OUTPUT_FILES: [&str; 7] = [
+    "summary.json",
+    "delay_cdf.csv",
+    "prr_distance.csv",
+    "timeseries.csv",
+    "transport.json",
+    crate::record::SCENARIO_FILE,
+    crate::record::RECORD_FILE,
+];
+
+/// Check before a run that `dir` can take its outputs: create it, and write and remove a
+/// probe file, so that a bad `--out` fails at once rather than after the run.
+pub fn prepare_dir(dir: &Path) -> anyhow::Result<()> {
+    use anyhow::Context;
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!("--out {}: exists and is not a directory", dir.display());
+    }
+    std::fs::create_dir_all(dir).with_context(|| format!("--out {}: cannot create the directory", dir.display()))?;
+    let probe = dir.join(format!(".v2x-emu-probe-{}", std::process::id()));
+    std::fs::write(&probe, b"").with_context(|| format!("--out {}: cannot write there", dir.display()))?;
+    let _ = std::fs::remove_file(probe);
+    Ok(())
+}
+
+/// The step of `delay_cdf.csv`: 1 ms, or coarser for deadlines over 1 s so that the
+/// file keeps about 1 001 rows (a 3 600 s deadline gives 3.6 s steps, not 3.6 M rows).
+pub fn cdf_step(deadline: SimDuration) -> SimDuration {
+    SimDuration::from_millis(1).max(SimDuration(deadline.as_nanos().div_ceil(1000).div_ceil(1_000_000) * 1_000_000))
+}
+
+fn csv_bytes<T: Serialize>(rows: impl IntoIterator<Item = T>) -> anyhow::Result<Vec<u8>> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for row in rows {
+        w.serialize(row)?;
+    }
+    w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))
+}
+
+/// An output file: its name in the output directory and its bytes.
+pub type OutputFile = (&'static str, Vec<u8>);
+
+/// The outputs of a run but `timeseries.csv` (which [`write_outputs`] streams to its
+/// file): `summary.json`, `delay_cdf.csv`, `prr_distance.csv`, `scenario.toml` and
+/// `external_inputs.jsonl`, as (name, bytes).
+pub fn render(r: &RunResult) -> anyhow::Result<(Summary, Vec<OutputFile>)> {
+    let summary = Summary::of(r);
+    let json = serde_json::to_string_pretty(&summary)? + "\n";
+    let cdf = csv_bytes(
+        r.metrics.delay_cdf(cdf_step(r.scenario.deadline)).into_iter().map(|(delay_s, cdf)| CdfRow { delay_s, cdf }),
+    )?;
+    let prr = csv_bytes(r.metrics.prr_rows())?;
+    let (scenario, record) = crate::record::render_files(&r.scenario, &r.inputs, r.end(), r.partial)?;
+    Ok((
+        summary,
+        vec![
+            ("delay_cdf.csv", cdf),
+            ("prr_distance.csv", prr),
+            (crate::record::SCENARIO_FILE, scenario.into_bytes()),
+            (crate::record::RECORD_FILE, record.into_bytes()),
+            ("summary.json", json.into_bytes()),
+        ],
+    ))
+}
+
+fn tmp_path(dir: &Path, name: &str) -> std::path::PathBuf {
+    dir.join(format!(".{name}.tmp-{}", std::process::id()))
+}
+
+/// Put `files` into `dir` as whole files: each is written under a temporary name and
+/// renamed into place, `summary.json` last (a complete summary means complete
+/// outputs), and every other known output of an earlier run is removed. `streamed`
+/// names files already written under their temporary name (see [`stream_csv`]).
+pub fn commit(dir: &Path, mut files: Vec<(&'static str, Vec<u8>)>, streamed: &[&'static str]) -> anyhow::Result<()> {
     use anyhow::Context;
     std::fs::create_dir_all(dir).with_context(|| format!("creating output directory {}", dir.display()))?;
-    let summary = Summary::of(r);
-    let json = serde_json::to_string_pretty(&summary)?;
-    std::fs::write(dir.join("summary.json"), json + "\n").context("writing summary.json")?;
-
-    let mut w = csv::Writer::from_path(dir.join("delay_cdf.csv")).context("writing delay_cdf.csv")?;
-    for (delay_s, cdf) in r.metrics.delay_cdf(SimDuration::from_millis(1)) {
-        w.serialize(CdfRow { delay_s, cdf })?;
+    files.sort_by_key(|(name, _)| *name == "summary.json");
+    let tmp = |name: &str| tmp_path(dir, name);
+    for (name, bytes) in &files {
+        std::fs::write(tmp(name), bytes).with_context(|| format!("writing {}", dir.join(name).display()))?;
     }
-    w.flush()?;
-
-    let mut w = csv::Writer::from_path(dir.join("prr_distance.csv")).context("writing prr_distance.csv")?;
-    for row in r.metrics.prr_rows() {
-        w.serialize(row)?;
+    let mut names: Vec<&'static str> = streamed.to_vec();
+    names.extend(files.iter().map(|(n, _)| *n));
+    for name in OUTPUT_FILES.iter().filter(|n| !names.contains(n)) {
+        match std::fs::remove_file(dir.join(name)) {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => return Err(e).with_context(|| format!("removing the earlier {}", dir.join(name).display())),
+        }
     }
-    w.flush()?;
+    for name in names {
+        std::fs::rename(tmp(name), dir.join(name)).with_context(|| format!("writing {}", dir.join(name).display()))?;
+    }
+    Ok(())
+}
 
+/// Write `rows` as CSV to `name`'s temporary file in `dir`, row by row (a long run's
+/// time series is never held in memory as text); [`commit`] then renames it.
+pub fn stream_csv<T: Serialize>(dir: &Path, name: &str, rows: impl IntoIterator<Item = T>) -> anyhow::Result<()> {
+    use anyhow::Context;
+    std::fs::create_dir_all(dir).with_context(|| format!("creating output directory {}", dir.display()))?;
+    let path = tmp_path(dir, name);
+    let file = std::fs::File::create(&path).with_context(|| format!("writing {}", dir.join(name).display()))?;
+    let mut w = csv::Writer::from_writer(std::io::BufWriter::with_capacity(1 << 16, file));
+    for row in rows {
+        w.serialize(row).with_context(|| format!("writing {}", dir.join(name).display()))?;
+    }
+    let buf = w.into_inner().map_err(|e| anyhow::anyhow!("writing {}: {e}", dir.join(name).display()))?;
+    buf.into_inner().map_err(|e| anyhow::anyhow!("writing {}: {e}", dir.join(name).display()))?;
+    Ok(())
+}
+
+/// Write every output of a run into `dir` (see [`render`] and [`commit`]), with
+/// `extra` files (e.g. `transport.json`).
+pub fn write_outputs(dir: &Path, r: &RunResult, extra: Vec<(&'static str, Vec<u8>)>) -> anyhow::Result<Summary> {
+    let (summary, mut files) = render(r)?;
+    files.extend(extra);
     let sc = r.scenario.clone();
-    let mut w = csv::Writer::from_path(dir.join("timeseries.csv")).context("writing timeseries.csv")?;
-    for row in r.metrics.state_rows(|j| sc.node_name(j)) {
-        w.serialize(row)?;
-    }
-    w.flush()?;
+    stream_csv(dir, "timeseries.csv", r.metrics.state_rows(move |j| sc.node_name(j)))?;
+    commit(dir, files, &["timeseries.csv"])?;
     Ok(summary)
 }

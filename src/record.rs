@@ -152,23 +152,20 @@ pub fn render(sc: &Scenario, inputs: &[(NodeId, SimTime, ExternalInput)], end: S
     out
 }
 
-/// Write `scenario.toml` and `external_inputs.jsonl` into `dir`.
-pub fn write(
-    dir: &Path,
+/// The texts of `scenario.toml` and `external_inputs.jsonl`.
+pub fn render_files(
     sc: &Scenario,
     inputs: &[(NodeId, SimTime, ExternalInput)],
     end: SimTime,
     partial: bool,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<(String, String)> {
     use anyhow::Context as _;
     let toml = toml::to_string_pretty(&sc.config).context("serialising the scenario")?;
     let head = format!(
         "# The complete scenario of this run (v2x-emu {}); `v2x-emu run --transport direct --replay DIR`\n# replays it with the inputs in {RECORD_FILE}.\n",
         env!("CARGO_PKG_VERSION")
     );
-    std::fs::write(dir.join(SCENARIO_FILE), head + &toml).context("writing scenario.toml")?;
-    std::fs::write(dir.join(RECORD_FILE), render(sc, inputs, end, partial)).context("writing the input record")?;
-    Ok(())
+    Ok((head + &toml, render(sc, inputs, end, partial)))
 }
 
 /// A recorded run, ready to replay.

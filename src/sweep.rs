@@ -84,10 +84,7 @@ impl SweepConfig {
     /// Parse a sweep file.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<SweepConfig, ConfigError> {
         let de = toml::Deserializer::new(text);
-        serde_path_to_error::deserialize(de).map_err(|e| {
-            let key = e.path().to_string();
-            ConfigError::Parse { origin: origin.to_string(), key, message: e.into_inner().message().trim().to_string() }
-        })
+        serde_path_to_error::deserialize(de).map_err(|e| crate::config::toml_error(origin, text, e))
     }
 
     /// Check the grid.
@@ -113,6 +110,22 @@ impl SweepConfig {
                 return Err(err("base_preset", format!("\"{name}\""), format!("known presets: {}", names.join(", "))));
             }
         }
+        // A value twice would count its runs twice (and race on their files).
+        fn unique<T: PartialEq + std::fmt::Debug>(key: &str, xs: &[T]) -> Result<(), ConfigError> {
+            for (i, x) in xs.iter().enumerate() {
+                if xs[..i].contains(x) {
+                    return Err(err(
+                        &format!("{key}[{i}]"),
+                        format!("{x:?}"),
+                        "each grid value once: it repeats an earlier one",
+                    ));
+                }
+            }
+            Ok(())
+        }
+        unique("radii_m", &self.radii_m)?;
+        unique("vehicles", &self.vehicles)?;
+        unique("variants", &self.variants)?;
         for (i, v) in self.variants.iter().enumerate() {
             if !VARIANTS.contains(&v.as_str()) {
                 return Err(err(
@@ -220,9 +233,37 @@ pub fn apply_variant(c: &mut Config, variant: &str) {
     };
 }
 
+/// The digest of a point's complete scenario and the model version that ran it: two
+/// points with the same digest are the same experiment.
+pub fn scenario_digest(c: &Config) -> String {
+    use sha2::Digest;
+    let text = toml::to_string(c).expect("a scenario serialises");
+    let mut h = sha2::Sha256::new();
+    h.update(concat!("v2x-emu ", env!("CARGO_PKG_VERSION"), "\n").as_bytes());
+    h.update(text.as_bytes());
+    crate::record::to_hex(&h.finalize())
+}
+
+/// The digest of a point's results (summary, delay CDF, PRR rows): an edited point
+/// file no longer matches it.
+pub fn result_digest(r: &PointResult) -> String {
+    use sha2::Digest;
+    let mut h = sha2::Sha256::new();
+    h.update(
+        serde_json::to_string(&(&r.point, &r.summary, &r.delay_cdf, &r.prr)).expect("a point serialises").as_bytes(),
+    );
+    crate::record::to_hex(&h.finalize())
+}
+
 /// What a finished point keeps.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct PointResult {
+    /// [`scenario_digest`] of `config` (and the version that ran it).
+    #[serde(default)]
+    pub scenario_digest: String,
+    /// [`result_digest`] of the results below.
+    #[serde(default)]
+    pub result_digest: String,
     /// The point.
     pub point: Point,
     /// Its complete scenario: a finished point is reused only if this is exactly the
@@ -243,13 +284,17 @@ pub fn run_point(p: &Point, base: &Config, duration_s: f64) -> Result<PointResul
     let r = direct::run(sc, |_| true);
     let mut summary = serde_json::to_value(Summary::of(&r)).expect("summary serialises");
     summary.as_object_mut().expect("object").remove("wall_time_s");
-    Ok(PointResult {
+    let mut out = PointResult {
+        scenario_digest: scenario_digest(&c),
+        result_digest: String::new(),
         point: p.clone(),
         config: c,
         summary,
         delay_cdf: r.metrics.delay_cdf(SimDuration::from_millis(1)).into_iter().map(|(_, c)| c).collect(),
         prr: r.metrics.prr_rows().into_iter().map(|x| (x.distance_from_m, x.attempts, x.received)).collect(),
-    })
+    };
+    out.result_digest = result_digest(&out);
+    Ok(out)
 }
 
 /// How a sweep went.
@@ -261,8 +306,12 @@ pub struct SweepReport {
     pub computed: usize,
     /// Points found finished from an earlier run, with the same scenario.
     pub reused: usize,
-    /// Points found from an earlier run whose scenario differs (recomputed).
+    /// Points found from an earlier run whose scenario differs, or that an earlier
+    /// version ran (recomputed).
     pub stale: usize,
+    /// Points whose file does not match its digests: edited, truncated, or written
+    /// before digests (recomputed).
+    pub edited: usize,
     /// Stopped before the end (the rest is computed on restart).
     pub interrupted: bool,
 }
@@ -297,24 +346,59 @@ pub fn run_sweep(
             );
         }
     }
+    // `jobs` points run at once: the largest of them, `jobs` times, must fit.
+    let largest = points
+        .iter()
+        .filter_map(|p| Scenario::new(&p.config(base, sw.duration_s)).ok())
+        .map(|sc| crate::budget::estimate(&sc, crate::budget::Hosting::Direct))
+        .max_by_key(|e| e.total());
+    if let Some(e) = largest {
+        let parallel = crate::budget::MemoryEstimate {
+            parts: vec![(
+                format!("{} points at once, the largest {}", jobs.max(1), e.describe()),
+                e.total() * jobs.max(1) as u64,
+            )],
+        };
+        crate::budget::check(&parallel, None).context("the sweep does not fit: use fewer --jobs")?;
+    }
     let mut results: Vec<Option<PointResult>> = vec![None; points.len()];
     let mut todo = Vec::new();
-    let mut stale = 0;
+    let (mut stale, mut edited) = (0, 0);
     for (i, p) in points.iter().enumerate() {
         let (json, _) = point_paths(out, p);
-        let old = std::fs::read_to_string(&json).ok().and_then(|t| serde_json::from_str::<PointResult>(&t).ok());
-        match old {
-            Some(r) if r.point == *p && r.config == p.config(base, sw.duration_s) => results[i] = Some(r),
-            Some(_) => {
+        let Ok(text) = std::fs::read_to_string(&json) else {
+            todo.push(i);
+            continue;
+        };
+        let want = scenario_digest(&p.config(base, sw.duration_s));
+        match serde_json::from_str::<PointResult>(&text) {
+            Ok(r) if r.result_digest != result_digest(&r) || r.scenario_digest != scenario_digest(&r.config) => {
+                tracing::warn!(
+                    "sweep point {}: {} does not match its digests (edited?): recomputing it",
+                    p.key(),
+                    json.display()
+                );
+                edited += 1;
+                todo.push(i);
+            }
+            Ok(r) if r.point == *p && r.scenario_digest == want => results[i] = Some(r),
+            Ok(_) => {
                 stale += 1;
                 todo.push(i)
             }
-            None => todo.push(i),
+            Err(e) => {
+                tracing::warn!("sweep point {}: {} is unreadable ({e}): recomputing it", p.key(), json.display());
+                edited += 1;
+                todo.push(i);
+            }
         }
     }
     let reused = points.len() - todo.len();
     if stale > 0 {
-        tracing::warn!("{stale} finished points in {} were run with another scenario: recomputing them", out.display());
+        tracing::warn!(
+            "{stale} finished points in {} were run with another scenario or version: recomputing them",
+            out.display()
+        );
     }
     let done = std::sync::atomic::AtomicUsize::new(reused);
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build()?;
@@ -346,7 +430,7 @@ pub fn run_sweep(
         results[i] = Some(r.with_context(|| format!("sweep point {}", points[i].key()))?);
     }
     let interrupted = results.iter().any(|r| r.is_none());
-    let report = SweepReport { total: points.len(), computed: n_computed, reused, stale, interrupted };
+    let report = SweepReport { total: points.len(), computed: n_computed, reused, stale, edited, interrupted };
     Ok((report, results.into_iter().flatten().collect()))
 }
 

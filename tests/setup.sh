@@ -3,8 +3,18 @@
 #  * Cyclone DDS for Python (tests/interop/cyclone_peer.py), into this Python;
 #  * rclpy on rcl + Fast DDS with colcon-built v2x_msgs (tests/rcl.rs), into
 #    target/rcl/ (tests/rcl/setup.sh).
+#  * OpenSSL for the `security` feature the tests build with (libssl-dev, pkg-config)
+#    and the openssl command the keystore script uses, from Debian's packages if missing.
 # Idempotent: what is there already is kept. About 400 MB and 1–2 minutes the first time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+pkgs=()
+command -v openssl >/dev/null || pkgs+=(openssl)
+command -v pkg-config >/dev/null || pkgs+=(pkg-config)
+pkg-config --exists openssl 2>/dev/null || pkgs+=(libssl-dev)
+if ((${#pkgs[@]})); then
+  echo "setup: apt-get install ${pkgs[*]}" >&2
+  apt-get install -y -q "${pkgs[@]}" >/dev/null 2>&1 || { apt-get update -q >/dev/null && apt-get install -y -q "${pkgs[@]}" >/dev/null; }
+fi
 python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1
 tests/rcl/setup.sh

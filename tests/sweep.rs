@@ -30,7 +30,7 @@ fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
     std::fs::write(&file, SMALL).unwrap();
     let out = d.path().join("out");
     let first = sweep(&file, &out);
-    assert!(first.contains("4 runs (4 computed, 0 reused, 0 stale recomputed)"), "{first}");
+    assert!(first.contains("4 runs (4 computed, 0 reused, 0 stale recomputed, 0 edited recomputed)"), "{first}");
 
     let runs = std::fs::read_to_string(out.join("runs.csv")).unwrap();
     assert_eq!(
@@ -64,7 +64,7 @@ fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
     let point_file = out.join("points/r250_v20_adaptive_s1.json");
     let mtime = std::fs::metadata(&point_file).unwrap().modified().unwrap();
     let again = sweep(&file, &out);
-    assert!(again.contains("(0 computed, 4 reused, 0 stale recomputed)"), "{again}");
+    assert!(again.contains("(0 computed, 4 reused, 0 stale recomputed, 0 edited recomputed)"), "{again}");
     assert_eq!(std::fs::metadata(&point_file).unwrap().modified().unwrap(), mtime);
     assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), runs);
 
@@ -73,15 +73,24 @@ fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
     let shorter = d.path().join("shorter.toml");
     std::fs::write(&shorter, SMALL.replace("duration_s = 3.0", "duration_s = 2.0")).unwrap();
     let o = sweep(&shorter, &out);
-    assert!(o.contains("(4 computed, 0 reused, 4 stale recomputed)"), "{o}");
+    assert!(o.contains("(4 computed, 0 reused, 4 stale recomputed, 0 edited recomputed)"), "{o}");
     let based = d.path().join("based.toml");
     std::fs::write(&based, format!("base_preset = \"paper-eval-250m\"\n{SMALL}")).unwrap();
     let o = sweep(&based, &out);
-    assert!(o.contains("(4 computed, 0 reused, 4 stale recomputed)"), "{o}");
+    assert!(o.contains("(4 computed, 0 reused, 4 stale recomputed, 0 edited recomputed)"), "{o}");
     let o = sweep(&based, &out);
-    assert!(o.contains("(0 computed, 4 reused, 0 stale recomputed)"), "{o}");
+    assert!(o.contains("(0 computed, 4 reused, 0 stale recomputed, 0 edited recomputed)"), "{o}");
     // Back to the original scenario: recomputed once more, with the original numbers.
     assert!(sweep(&file, &out).contains("4 stale recomputed"));
+    assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), runs);
+    // An edited point result (its numbers no longer match its digest) is recomputed and
+    // named, never reused.
+    let text = std::fs::read_to_string(&point_file).unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["summary"]["blr"] = serde_json::json!(0.5);
+    std::fs::write(&point_file, serde_json::to_string(&v).unwrap()).unwrap();
+    let o = sweep(&file, &out);
+    assert!(o.contains("(1 computed, 3 reused, 0 stale recomputed, 1 edited recomputed)"), "{o}");
     assert_eq!(std::fs::read_to_string(out.join("runs.csv")).unwrap(), runs);
 
     // A point rerun alone with `v2x-emu run` reproduces its row.

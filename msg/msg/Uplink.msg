@@ -40,6 +40,12 @@ uint8 reactivity_after_tx_end
 # beacon timer_msg_id first (the implicit ACK).
 bool timer_unless_relayed
 uint32 timer_msg_id
+# Downlinks the node dropped so far (foreign writer, another node's, out of order, a
+# gap in delivery indices, undecodable).
+uint32 forged_downlinks
+# Anomalies that may have changed what the node did so far: a step with the seq of one
+# it acted on but other content (one of them was forged). Non-zero taints the run.
+uint32 anomalies
 ExternalInput[] inputs
 Kinematics[] kinematics
 uint64[] cancel_tx

@@ -250,6 +250,7 @@ pub fn run(sc: Arc<Scenario>, progress: impl FnMut(SimTime) -> bool) -> RunResul
         partial,
         lost_nodes: Vec::new(),
         inputs: std::mem::take(&mut net.channel.inputs),
+        tainted: false,
     }
 }
 
@@ -281,5 +282,6 @@ pub fn replay(
         stats: net.channel.stats,
         transport: Transport::Direct,
         lost_nodes: Vec::new(),
+        tainted: false,
     })
 }

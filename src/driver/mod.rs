@@ -50,6 +50,9 @@ pub struct RunResult {
     /// Every external input applied, with its node and instant, in the order applied
     /// (the record a replay feeds back).
     pub inputs: Vec<(crate::protocol::NodeId, crate::time::SimTime, crate::protocol::ExternalInput)>,
+    /// A protocol anomaly (a forged step acted on) may have changed the results; always
+    /// false on the direct transport.
+    pub tainted: bool,
 }
 
 impl RunResult {

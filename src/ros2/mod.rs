@@ -17,6 +17,12 @@ pub mod msgs;
 use ros2_client::qos::{Durability, History, WhenFull};
 use ros2_client::{Context, MessageTypeName, Name, NodeName, NodeOptions, QosProfile};
 
+/// Decode a CDR (little-endian) message body as RustDDS hands it to a reader: for fuzzing
+/// and tests of what the readers accept.
+pub fn cdr_from_le_bytes<T: serde::de::DeserializeOwned>(b: &[u8]) -> Result<T, String> {
+    rustdds::cdr_encoding::from_bytes::<T, byteorder::LittleEndian>(b).map(|(t, _)| t).map_err(|e| e.to_string())
+}
+
 /// Where DDS discovery may reach.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Discovery {
@@ -49,13 +55,131 @@ pub fn from_env() -> Result<(u16, Discovery), String> {
     Ok((domain, discovery))
 }
 
-/// The one DDS participant of this process, wrapped as a ROS 2 context.
+/// DDS Security for this process, with the SROS2 conventions: the enclave's directory
+/// `KEYSTORE/enclaves/<enclave>` holds `cert.pem`, `key.pem`, `identity_ca.cert.pem`,
+/// `permissions_ca.cert.pem`, `governance.p7s` and `permissions.p7s`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Security {
+    /// `ROS_SECURITY_KEYSTORE`.
+    pub keystore: std::path::PathBuf,
+    /// The enclave: `--enclave`, else `ROS_SECURITY_ENCLAVE_OVERRIDE`, else `/v2x_emu`.
+    pub enclave: String,
+}
+
+impl Security {
+    /// The enclave's directory.
+    pub fn dir(&self) -> std::path::PathBuf {
+        self.keystore.join("enclaves").join(self.enclave.trim_start_matches('/'))
+    }
+}
+
+/// The files an enclave must hold.
+pub const ENCLAVE_FILES: [&str; 6] =
+    ["cert.pem", "key.pem", "identity_ca.cert.pem", "permissions_ca.cert.pem", "governance.p7s", "permissions.p7s"];
+
+/// Security from the environment, as ROS 2 reads it: `ROS_SECURITY_ENABLE=true` turns it
+/// on, with `ROS_SECURITY_KEYSTORE` and the enclave (`enclave` if given, else
+/// `ROS_SECURITY_ENCLAVE_OVERRIDE`, else `/v2x_emu`). With `ROS_SECURITY_STRATEGY=Enforce`
+/// a missing keystore or enclave file is an error naming it; otherwise (Permissive) the
+/// process warns and runs without security, as rcl does.
+pub fn security_from_env(enclave: Option<&str>) -> Result<Option<Security>, String> {
+    let var = |k: &str| std::env::var(k).ok().filter(|v| !v.trim().is_empty());
+    match var("ROS_SECURITY_ENABLE").as_deref() {
+        None | Some("false") => return Ok(None),
+        Some("true") => {}
+        Some(v) => return Err(format!("ROS_SECURITY_ENABLE = {v:?}: allowed values are true and false")),
+    }
+    let enforce = match var("ROS_SECURITY_STRATEGY").as_deref() {
+        Some("Enforce") => true,
+        None | Some("Permissive") => false,
+        Some(v) => return Err(format!("ROS_SECURITY_STRATEGY = {v:?}: allowed values are Enforce and Permissive")),
+    };
+    let give_up = |why: String| -> Result<Option<Security>, String> {
+        if enforce {
+            Err(format!("{why} (ROS_SECURITY_STRATEGY=Enforce)"))
+        } else {
+            tracing::warn!("{why}: running WITHOUT DDS Security (ROS_SECURITY_STRATEGY is Permissive)");
+            Ok(None)
+        }
+    };
+    let Some(keystore) = var("ROS_SECURITY_KEYSTORE") else {
+        return give_up("ROS_SECURITY_ENABLE=true but ROS_SECURITY_KEYSTORE is not set".into());
+    };
+    let enclave = enclave
+        .map(str::to_string)
+        .or_else(|| var("ROS_SECURITY_ENCLAVE_OVERRIDE"))
+        .unwrap_or_else(|| "/v2x_emu".into());
+    if !enclave.starts_with('/') || enclave.contains("..") {
+        return Err(format!("enclave {enclave:?}: an absolute enclave path such as /v2x_emu"));
+    }
+    let sec = Security { keystore: keystore.into(), enclave };
+    for f in ENCLAVE_FILES {
+        let p = sec.dir().join(f);
+        if !p.is_file() {
+            return give_up(format!("enclave {} has no {} (looked for {})", sec.enclave, f, p.display()));
+        }
+    }
+    if !cfg!(feature = "security") {
+        return Err("DDS Security was asked for (ROS_SECURITY_ENABLE=true), but this build of v2x-emu has no `security` feature".into());
+    }
+    Ok(Some(sec))
+}
+
+static SECURITY: std::sync::OnceLock<Option<Security>> = std::sync::OnceLock::new();
+
+static STARTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// The channel says every node is here and stepping starts (see [`start_watchdog`]).
+pub fn mark_started() {
+    STARTED.store(true, std::sync::atomic::Ordering::SeqCst);
+}
+
+/// A backstop for a start-up that hangs inside DDS (seen with DDS Security in RustDDS
+/// 0.15.1: every thread parked in a lock while endpoints are created, so no timeout of
+/// ours can fire): if the run has not started `limit` after this call, say so and exit 2
+/// rather than hang.
+pub fn start_watchdog(limit: std::time::Duration) {
+    std::thread::spawn(move || {
+        std::thread::sleep(limit);
+        if !STARTED.load(std::sync::atomic::Ordering::SeqCst) {
+            let sec =
+                if security().is_some() { " with DDS Security on (RustDDS 0.15.1 can deadlock there)" } else { "" };
+            eprintln!(
+                "error: the ROS 2 set-up did not finish within {:.0} s{sec}: nodes and endpoints were not all created; giving up",
+                limit.as_secs_f64()
+            );
+            std::process::exit(2);
+        }
+    });
+}
+
+/// Set this process's DDS Security once, before any participant is made (the binary does
+/// it from the environment); later calls are ignored. Without it, no security.
+pub fn set_security(s: Option<Security>) {
+    let _ = SECURITY.set(s);
+}
+
+/// This process's DDS Security, if any.
+pub fn security() -> Option<&'static Security> {
+    SECURITY.get().and_then(Option::as_ref)
+}
+
+/// The one DDS participant of this process, wrapped as a ROS 2 context: host-only by
+/// default, and secured if [`set_security`] said so.
 pub fn context(domain_id: u16, discovery: Discovery) -> Result<Context, String> {
     let mut b = rustdds::DomainParticipantBuilder::new(domain_id);
     if discovery == Discovery::Localhost {
         b = b.with_only_networks([std::net::IpAddr::from([127, 0, 0, 1])]);
     }
-    let dp = b.build().map_err(|e| format!("{e:?}"))?;
+    #[cfg(feature = "security")]
+    if let Some(sec) = security() {
+        let files = rustdds::DomainParticipantSecurityConfigFiles::with_ros_default_names(sec.dir(), String::new());
+        b = b.builtin_security(files);
+    }
+    let dp = b.build().map_err(|e| match security() {
+        Some(sec) => format!("{e:?} (DDS Security with enclave {} of {})", sec.enclave, sec.keystore.display()),
+        None => format!("{e:?}"),
+    })?;
     Context::from_domain_participant(dp).map_err(|e| format!("{e:?}"))
 }
 

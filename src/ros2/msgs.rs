@@ -481,6 +481,12 @@ ros_msg! {
         timer_unless_relayed: bool,
         /// The node's own message id whose relay is its implicit ACK.
         timer_msg_id: u32,
+        /// Downlinks the node dropped so far: foreign writer, another node's, out of
+        /// order, a gap in delivery indices, undecodable [messages].
+        forged_downlinks: u32,
+        /// Anomalies that may have changed what the node did: a step with the seq of
+        /// one it acted on but other content (one of them was forged) [anomalies].
+        anomalies: u32,
         /// External inputs applied at this step, recorded first.
         inputs: Vec<ExternalInput>,
         /// Kinematics updates, applied first.

@@ -166,6 +166,8 @@ class Uplink(IdlStruct, typename=ros("v2x_msgs", "Uplink")):
     reactivity_after_tx_end: t.uint8 = 0
     timer_unless_relayed: bool = False
     timer_msg_id: t.uint32 = 0
+    forged_downlinks: t.uint32 = 0
+    anomalies: t.uint32 = 0
     inputs: t.sequence[ExternalInput] = field(default_factory=list)
     kinematics: t.sequence[Kinematics] = field(default_factory=list)
     cancel_tx: t.sequence[t.uint64] = field(default_factory=list)
@@ -230,6 +232,9 @@ def main():
     ap.add_argument("--seed", type=int, default=3)
     ap.add_argument("--attack", action="store_true", help="also publish forged uplinks")
     ap.add_argument("--out", default=None)
+    ap.add_argument("--secured-run", metavar="KEYSTORE", default=None,
+                    help="run v2x-emu with DDS Security from KEYSTORE (this peer has no credentials): "
+                         "check that it reads nothing and its forged uplinks change nothing")
     a = ap.parse_args()
     rsus = 4
     nodes = a.vehicles + rsus
@@ -254,7 +259,10 @@ def main():
     cmd = [a.bin, "run", "--transport", "ros2", "--vehicles", str(a.vehicles), "--duration", str(a.duration),
            "--seed", str(a.seed), "--pace", a.pace, "--out", out, "--quiet"]
     errlog = open(os.path.join(out, "stderr.log"), "w+")
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errlog, text=True)
+    env = dict(os.environ)
+    if a.secured_run:
+        env.update(ROS_SECURITY_KEYSTORE=a.secured_run, ROS_SECURITY_ENABLE="true", ROS_SECURITY_STRATEGY="Enforce")
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errlog, text=True, env=env)
     frames, clocks, node_names, scenarios = [], [], set(), []
     forged = 0
     t0 = time.time()
@@ -272,11 +280,12 @@ def main():
             if isinstance(m, ParticipantEntitiesInfo):
                 for n in m.node_entities_info_seq:
                     node_names.add(n.node_namespace.rstrip("/") + "/" + n.node_name)
-        if writer is not None and scenarios and time.time() - t0 > 1.0 and forged < 3000:
-            # With the run's real id (read from /v2x/scenario): an unknown node id; a real
-            # id from our (foreign) writer; a malformed frame kind and a NaN power; a
-            # hello for a node that is already hosted; then a flood of the same.
-            rid = scenarios[-1].run_id
+        if writer is not None and (scenarios or a.secured_run) and time.time() - t0 > 1.0 and forged < 3000:
+            # With the run's real id (read from /v2x/scenario; a guess when the run is
+            # secured and the scenario cannot be read): an unknown node id; a real id
+            # from our (foreign) writer; a malformed frame kind and a NaN power; a hello
+            # for a node that is already hosted; then a flood of the same.
+            rid = scenarios[-1].run_id if scenarios else "0000000000000000"
             bad = [
                 Uplink(run_id=rid, node=nodes + 7, seq=1, kind=1),
                 Uplink(run_id=rid, node=3, seq=5, kind=1, has_next_event=True, next_event=Time(0, 1)),
@@ -301,6 +310,26 @@ def main():
             frames.extend(m.frames)
 
     c = Checks()
+    if a.secured_run:
+        print(f"interop (secured run, no credentials): {len(frames)} frames on /v2x/veh_0/rx, {len(clocks)} /clock, "
+              f"{len(scenarios)} scenarios, {len(node_names)} nodes seen, {forged} forged uplinks sent"
+              + (f" (scenario {scenarios[-1].run_id}: {scenarios[-1].vehicles} vehicles)" if scenarios else ""))
+        c.check(proc.returncode == 0, f"v2x-emu exited 0 (got {proc.returncode}; stderr tail: {stderr[-300:]!r})")
+        c.check(not frames and not clocks and not scenarios, "a peer without credentials reads nothing")
+        c.check(not any(n.startswith("/v2x/") for n in node_names), "nor learns the node graph")
+        c.check(forged > 0, "it did send forged uplinks")
+        tr = json.load(open(os.path.join(out, "transport.json")))
+        c.check(tr["unknown_node"] == 0 and tr["foreign_writer"] == 0 and tr["other_run"] == 0,
+                f"none of them reached the channel ({tr['unknown_node']} unknown id, {tr['foreign_writer']} foreign writer, {tr['other_run']} other run)")
+        s = json.load(open(os.path.join(out, "summary.json")))
+        ref = os.path.join(out, "direct")
+        subprocess.run([a.bin, "run", "--transport", "direct", "--vehicles", str(a.vehicles), "--duration",
+                        str(a.duration), "--seed", str(a.seed), "--out", ref, "--quiet"], check=True)
+        d = json.load(open(os.path.join(ref, "summary.json")))
+        strip = lambda x: {k: v for k, v in x.items() if k not in ("wall_time_s", "transport")}
+        c.check(strip(s) == strip(d), "the secured run's results equal the direct transport's")
+        print(f"interop: {c.passed} passed, {c.failed} failed")
+        return 0 if c.failed == 0 else 1
     print(f"interop: {len(frames)} frames on /v2x/veh_0/rx, {len(clocks)} /clock samples, "
           f"{len(node_names)} nodes in ros_discovery_info, {forged} forged uplinks sent")
     c.check(proc.returncode == 0, f"v2x-emu exited 0 (got {proc.returncode}; stderr tail: {stderr[-300:]!r})")

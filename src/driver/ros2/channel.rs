@@ -47,6 +47,9 @@ struct Slot {
     shown_from: u64,
     /// The last step sent, kept to send again if it goes unanswered.
     last_downlink: Option<msgs::Downlink>,
+    /// What the node reported in its latest answer: downlinks it dropped, anomalies.
+    forged_reported: u32,
+    anomalies_reported: u32,
 }
 
 /// Heartbeats seen, by participant (GUID prefix): when, and which nodes it hosts.
@@ -128,6 +131,8 @@ impl ChannelSide {
                 answer: None,
                 shown_from: 0,
                 last_downlink: None,
+                forged_reported: 0,
+                anomalies_reported: 0,
             });
         }
         Ok(ChannelSide {
@@ -257,12 +262,14 @@ impl ChannelSide {
             self.slots.iter().filter_map(|s| s.gid.map(wire::participant)).collect();
         stats.node_processes = processes.len() as u64;
         tracing::info!(run = %self.run_id, processes = processes.len(), "every node is here; starting");
+        crate::ros2::mark_started();
 
         let mut engine = ChannelEngine::new(sc.clone());
         let mut heap: BinaryHeap<Reverse<(SimTime, NodeId)>> = BinaryHeap::new();
         let mut lost: Vec<(NodeId, SimTime)> = Vec::new();
         let mut result: Result<(), Ros2Error> = Ok(());
         let mut partial = false;
+        let mut tainted_stop = false;
         let mut reached = SimTime::ZERO;
 
         // Start: step 1 at t = 0 for everyone, resent until answered (early samples
@@ -315,6 +322,7 @@ impl ChannelSide {
         let mut last_lag_warn: Option<Instant> = None;
         let mut lag_s = 0.0;
         let mut rx_listeners = RxListeners::new(&self.slots);
+        let mut forge = opts.forge;
         let mut stepped: Vec<NodeId> = Vec::new();
         let mut is_stepped = vec![false; n as usize];
         while result.is_ok() {
@@ -487,7 +495,18 @@ impl ChannelSide {
             for &id in &stepped {
                 let msg = self.downlink(id, kind::STEP, t);
                 rx_listeners.show(id as usize, &mut self.slots[id as usize], &msg.rx, &self.rx_pubs).await;
+                let forged = match forge {
+                    Some((n, at)) if n == id && t >= at => {
+                        forge = None;
+                        Some(msgs::Downlink { seq: msg.seq + 1, tx_events: vec![], rx: vec![], ..msg.clone() })
+                    }
+                    _ => None,
+                };
                 let _ = self.down_pubs[id as usize].publish(msg);
+                if let Some(f) = forged {
+                    tracing::warn!(node = id, "fault injection: a forged step {} sent", f.seq);
+                    let _ = self.down_pubs[id as usize].publish(f);
+                }
             }
             stats.steps_sent += stepped.len() as u64;
             stats.round_trips += !stepped.is_empty() as u64;
@@ -507,6 +526,15 @@ impl ChannelSide {
                 }
             }
             if result.is_err() {
+                reached = t;
+                break;
+            }
+            if stats.answers_to_unsent_steps > 0 || self.slots.iter().any(|s| s.anomalies_reported > 0) {
+                // A node acted on a forged step: nothing after this instant can be
+                // trusted. End here, tainted (exit 4), with the outputs so far.
+                tracing::error!(run = %self.run_id, "a node acted on a forged step: ending the run at t = {t}, tainted");
+                tainted_stop = true;
+                partial = true;
                 reached = t;
                 break;
             }
@@ -541,7 +569,8 @@ impl ChannelSide {
         // End of run: every node still up runs its passive timers before the end and
         // answers; then the node processes are told the run is over.
         let up: Vec<NodeId> = (0..n).filter(|&i| !self.slots[i as usize].down).collect();
-        let can_end = !matches!(result, Err(Ros2Error::NodeTimeout { .. } | Ros2Error::NodesLost { .. }));
+        let can_end =
+            !tainted_stop && !matches!(result, Err(Ros2Error::NodeTimeout { .. } | Ros2Error::NodesLost { .. }));
         for &id in &up {
             let msg = self.downlink(id, kind::END, final_t);
             let _ = self.down_pubs[id as usize].async_publish(msg).await;
@@ -567,6 +596,9 @@ impl ChannelSide {
             self.apply_answers(&mut engine, &up, &mut heap, &mut stats);
         }
         engine.finish(final_t);
+        stats.forged_downlinks = self.slots.iter().map(|s| s.forged_reported as u64).sum();
+        stats.node_anomalies = self.slots.iter().map(|s| s.anomalies_reported as u64).sum();
+        stats.tainted = stats.node_anomalies > 0 || stats.answers_to_unsent_steps > 0;
         let _ = self.clock_pub.async_publish(msgs::Clock { clock: final_t.into() }).await;
         finish_beats(finished_tx, beat_task, watch_task).await;
         for &(id, at) in &lost {
@@ -582,6 +614,7 @@ impl ChannelSide {
             partial,
             lost_nodes: lost,
             inputs: std::mem::take(&mut engine.inputs),
+            tainted: stats.tainted,
         };
         match result {
             Ok(()) => Ok((run, stats)),
@@ -819,10 +852,25 @@ impl ChannelSide {
             }
             let Some(id) = self.accept_writer(&m, info.publisher_gid(), stats) else { continue };
             let s = &mut self.slots[id as usize];
+            if m.seq > s.seq {
+                // The node answered a step this channel never sent: it acted on a
+                // forged one. The results may have changed: the run is tainted.
+                stats.answers_to_unsent_steps += 1;
+                if wire::noisy(stats.answers_to_unsent_steps) {
+                    tracing::error!(node = %s.name, "answer to step {} that the channel never sent (it sent up to {}): the node acted on a forged step; the run is tainted", m.seq, s.seq);
+                }
+                continue;
+            }
             if m.seq != s.seq || s.answer.is_some() || !wanted.contains(&id) {
+                // A resent answer to a step already answered: harmless.
                 stats.unexpected_seq += 1;
                 continue;
             }
+            if m.anomalies > s.anomalies_reported {
+                tracing::error!(node = %s.name, "reports {} anomalies (two different steps with one seq: a forgery); the run is tainted", m.anomalies);
+            }
+            s.forged_reported = s.forged_reported.max(m.forged_downlinks);
+            s.anomalies_reported = s.anomalies_reported.max(m.anomalies);
             s.answer = Some(m);
             missing -= 1;
         }

@@ -315,7 +315,20 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
     let mut hello = tokio::time::interval(Duration::from_millis(50));
     let mut shutdown = shutdown;
     let mut kin: Option<crate::mobility::Kinematics> = None;
-    let mut foreign = 0u64;
+    // Downlinks dropped (forged or stray), and anomalies that may have changed what
+    // this node did; both go up in every answer, so the channel can taint the run.
+    let mut forged = 0u64;
+    let mut anomalies = 0u64;
+    let mut other_runs = 0u64;
+    // The step acted on last, to tell a resend from a forgery with the same seq.
+    let mut last_step: Option<msgs::Downlink> = None;
+    // The delivery index the next item must carry.
+    let mut next_index = 0u64;
+    let forged_log = |forged: u64, what: std::fmt::Arguments| {
+        if wire::noisy(forged) {
+            tracing::warn!(node = id, "{what}: dropped ({forged} downlinks dropped so far)");
+        }
+    };
     loop {
         let d = tokio::select! {
             _ = shutdown.changed() => break,
@@ -340,39 +353,76 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
             item = stream.next() => match item {
                 Some(Ok((d, info))) => {
                     if d.run_id != run_id {
-                        continue; // a step of another run on this domain
-                    }
-                    if !chan.accepts(id, info.publisher_gid()) || d.node != id {
-                        foreign += 1;
-                        if wire::noisy(foreign) {
-                            tracing::warn!(node = id, "downlink from a foreign writer or for another node dropped ({foreign} so far)");
+                        // A step of another run on this domain.
+                        other_runs += 1;
+                        if other_runs == 1 {
+                            tracing::warn!(node = id, "another run ({:?}) is on this ROS_DOMAIN_ID: its messages are ignored; give each run its own domain to keep /clock and /v2x/*/rx apart", d.run_id);
                         }
+                        continue;
+                    }
+                    if !chan.accepts(id, info.publisher_gid()) {
+                        forged += 1;
+                        forged_log(forged, format_args!("downlink from a writer that is not the channel's"));
+                        continue;
+                    }
+                    if d.node != id {
+                        forged += 1;
+                        forged_log(forged, format_args!("downlink for node {} on this node's topic", d.node));
                         continue;
                     }
                     d
                 }
                 Some(Err(e)) => {
-                    tracing::warn!(node = id, "undecodable downlink dropped: {e:?}");
+                    forged += 1;
+                    forged_log(forged, format_args!("undecodable downlink ({e:?})"));
                     continue;
                 }
                 None => break,
             },
         };
         if d.seq == last_seq {
-            // A repeated step: answer again.
-            if let Some(a) = &last_answer {
+            // A repeated step: answer again. Other content under the same seq means one
+            // of the two was forged, and this node may have acted on the forgery.
+            if last_step.as_ref().is_some_and(|l| *l != d) {
+                anomalies += 1;
+                if wire::noisy(anomalies) {
+                    tracing::error!(node = id, "two different steps with seq {}: one of them was forged; the run is tainted ({anomalies} anomalies)", d.seq);
+                }
+            }
+            if let Some(a) = &mut last_answer {
+                a.forged_downlinks = forged.min(u32::MAX as u64) as u32;
+                a.anomalies = anomalies.min(u32::MAX as u64) as u32;
                 let _ = up.async_publish(a.clone()).await;
             }
             continue;
         }
         if d.seq != last_seq + 1 {
-            tracing::warn!(node = id, "downlink step {} out of order (expected {}) dropped", d.seq, last_seq + 1);
+            forged += 1;
+            forged_log(forged, format_args!("downlink step {} out of order (expected {})", d.seq, last_seq + 1));
             continue;
         }
-        let Ok(t) = d.stamp.to_sim("v2x_msgs/Downlink", "stamp") else { continue };
+        // Every item carries the next delivery index, without a gap: a step that does
+        // not continue the node's deliveries exactly is not the channel's.
+        let mut idx: Vec<u64> = d.tx_events.iter().map(|e| e.index).chain(d.rx.iter().map(|r| r.index)).collect();
+        idx.sort_unstable();
+        if idx.iter().enumerate().any(|(k, &i)| i != next_index + k as u64) {
+            forged += 1;
+            forged_log(
+                forged,
+                format_args!("step {} with delivery indices {:?}.. (expected from {next_index})", d.seq, idx.first()),
+            );
+            continue;
+        }
+        let Ok(t) = d.stamp.to_sim("v2x_msgs/Downlink", "stamp") else {
+            forged += 1;
+            forged_log(forged, format_args!("step {} with a malformed stamp", d.seq));
+            continue;
+        };
         if stall_at.is_some_and(|s| t >= s) {
             continue; // injected fault: this node has stopped answering
         }
+        next_index += idx.len() as u64;
+        last_step = Some(d.clone());
         // Merge transmission events and receptions by delivery index.
         let mut items: BTreeMap<u64, Downlink> = BTreeMap::new();
         for e in &d.tx_events {
@@ -454,7 +504,9 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
         // The answer, in canonical order.
         let mut ups: Vec<Uplink> = std::iter::from_fn(|| machine.poll_uplink()).collect();
         ups.sort_by_key(Uplink::canonical_rank);
-        let (a, user_states) = wire::answer(&run_id, id, d.seq, t, ups, machine.ready(), &mut kin);
+        let (mut a, user_states) = wire::answer(&run_id, id, d.seq, t, ups, machine.ready(), &mut kin);
+        a.forged_downlinks = forged.min(u32::MAX as u64) as u32;
+        a.anomalies = anomalies.min(u32::MAX as u64) as u32;
         if !drop_every.is_some_and(|n| n > 0 && d.seq % n == 0) {
             let _ = up.publish(a.clone());
         }
@@ -473,6 +525,9 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
         }
         // After the END answer, stay until the channel has it (dropping a writer right
         // after a write can lose the write), i.e. until shutdown.
+    }
+    if forged > 0 || anomalies > 0 {
+        tracing::warn!(node = id, "{forged} downlinks dropped, {anomalies} anomalies in this run");
     }
     drop(up);
     drop(state_pub);
@@ -574,6 +629,11 @@ pub(super) async fn run_remote(
         serde_json::from_str(&seen.msg.config_json).map_err(|e| bad(format!("not a scenario: {e}")))?;
     let sc = Arc::new(Scenario::new(&config).map_err(|e| bad(e.to_string()))?);
     let ids = spec.resolve(&sc).map_err(bad)?;
+    crate::budget::check(
+        &crate::budget::estimate(&sc, crate::budget::Hosting::Ros2 { hosted: ids.len() as u32 }),
+        None,
+    )
+    .map_err(|e| bad(e.to_string()))?;
     let names = wire::name_list(&sc, ids.iter().copied());
     tracing::info!(run = %run_id, "joining with {names}");
     let chan = ChannelWriters::Participant(wire::participant(seen.writer));

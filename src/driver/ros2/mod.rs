@@ -105,6 +105,10 @@ pub struct Ros2Options {
     /// Fault injection for tests: every node loses the first copy of every n-th answer
     /// (as a lossy transport would); the protocol's resend must recover it.
     pub drop_every: Option<u64>,
+    /// Fault injection for tests: at its first step from this instant on, this node
+    /// also gets a forged step (the next seq, from the channel's own writer, as a
+    /// spoofing peer would send it); the run must end tainted or failed.
+    pub forge: Option<(NodeId, SimTime)>,
 }
 
 impl Ros2Options {
@@ -121,6 +125,7 @@ impl Ros2Options {
             run_id: None,
             stall: None,
             drop_every: None,
+            forge: None,
         }
     }
 }
@@ -278,8 +283,18 @@ pub struct TransportStats {
     pub other_run: u64,
     /// Announcements refused (id outside the scenario, already hosted, run started).
     pub refused: u64,
-    /// Uplinks for a step not awaited (stale, duplicate or early; dropped).
+    /// Answers to a step already answered (resends; dropped, harmless).
     pub unexpected_seq: u64,
+    /// Answers to a step the channel never sent: a node acted on a forged step
+    /// (taints the run).
+    pub answers_to_unsent_steps: u64,
+    /// Downlinks the nodes dropped: from a foreign writer, for another node, out of
+    /// order, with a gap in delivery indices, undecodable (as the nodes reported).
+    pub forged_downlinks: u64,
+    /// Anomalies the nodes reported: two different steps with one seq (taints the run).
+    pub node_anomalies: u64,
+    /// A protocol anomaly may have changed the results: the run ends with an error.
+    pub tainted: bool,
     /// Uplinks that failed to decode or had malformed fields (dropped).
     pub malformed: u64,
     /// Steps sent again because their answer had not come within 100 ms.
@@ -388,4 +403,87 @@ pub struct NodesReport {
 /// (SIGTERM, Ctrl-C) makes it leave at once.
 pub fn run_nodes(ids: IdSpec, opts: NodesOptions, stop: Arc<AtomicBool>) -> Result<NodesReport, Ros2Error> {
     runtime()?.block_on(host::run_remote(ids, opts, stop))
+}
+
+/// What `v2x-emu echo` reads: a user-facing topic and its type.
+fn echo_type(topic: &str) -> Option<&'static str> {
+    match topic {
+        "/clock" => Some("rosgraph_msgs/Clock"),
+        "/v2x/channel/stats" => Some(msgs_name::CHANNEL_STATS),
+        t if t.starts_with("/v2x/") && t.ends_with("/rx") => Some(msgs_name::RX_FRAMES),
+        t if t.starts_with("/v2x/") && t.ends_with("/state") => Some(msgs_name::NODE_STATE),
+        _ => None,
+    }
+}
+
+mod msgs_name {
+    pub const CHANNEL_STATS: &str = "v2x_msgs/ChannelStats";
+    pub const RX_FRAMES: &str = "v2x_msgs/RxFrames";
+    pub const NODE_STATE: &str = "v2x_msgs/NodeState";
+}
+
+/// `v2x-emu echo`: subscribe a user-facing topic (`/clock`, `/v2x/<node>/rx`,
+/// `/v2x/<node>/state`, `/v2x/channel/stats`) with a best-effort reader, as `ros2 topic
+/// echo` would, and hand each message to `print` as JSON, until `count` messages or
+/// `timeout`. Returns the number of messages.
+pub fn echo(
+    topic: &str,
+    count: u64,
+    timeout: Duration,
+    domain_id: u16,
+    discovery: Discovery,
+    stop: Arc<AtomicBool>,
+    mut print: impl FnMut(String),
+) -> Result<u64, Ros2Error> {
+    use futures::StreamExt;
+    use ros2_client::qos::{Durability, History};
+    let ty = echo_type(topic).ok_or_else(|| {
+        Ros2Error::Setup(format!(
+            "topic {topic}: echo reads /clock, /v2x/<node>/rx, /v2x/<node>/state and /v2x/channel/stats"
+        ))
+    })?;
+    runtime()?.block_on(async {
+        let ctx = surface::context(domain_id, discovery).map_err(setup("DDS participant"))?;
+        let mut node = surface::lean_node(&ctx, &format!("echo_{}", std::process::id())).map_err(setup("echo node"))?;
+        let qos = ros2_client::QosProfile::default()
+            .reliability_best_effort()
+            .durability(Durability::Volatile)
+            .history(History::KeepLast { depth: 100 });
+        let t = match ty {
+            "rosgraph_msgs/Clock" => surface::clock_topic(&node),
+            _ => surface::topic(&node, topic, ty.trim_start_matches("v2x_msgs/"), &qos),
+        }
+        .map_err(|e| Ros2Error::Setup(format!("topic {topic}: {e}")))?;
+        let deadline = tokio::time::Instant::now() + timeout;
+        let mut n = 0u64;
+        macro_rules! drain {
+            ($t:ty) => {{
+                let sub = node.create_subscription::<$t>(&t, Some(qos.clone())).map_err(setup("subscription"))?;
+                let stream = sub.async_stream();
+                futures::pin_mut!(stream);
+                while n < count && !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    let left = deadline.saturating_duration_since(tokio::time::Instant::now());
+                    if left.is_zero() {
+                        break;
+                    }
+                    match tokio::time::timeout(left.min(Duration::from_millis(200)), stream.next()).await {
+                        Ok(Some(Ok((m, _)))) => {
+                            n += 1;
+                            print(serde_json::to_string(&m).unwrap_or_default());
+                        }
+                        Ok(Some(Err(e))) => tracing::warn!("undecodable sample on {topic}: {e:?}"),
+                        Ok(None) => break,
+                        Err(_) => {}
+                    }
+                }
+            }};
+        }
+        match ty {
+            "rosgraph_msgs/Clock" => drain!(crate::ros2::msgs::Clock),
+            msgs_name::CHANNEL_STATS => drain!(crate::ros2::msgs::ChannelStats),
+            msgs_name::RX_FRAMES => drain!(crate::ros2::msgs::RxFrames),
+            _ => drain!(crate::ros2::msgs::NodeState),
+        }
+        Ok(n)
+    })
 }

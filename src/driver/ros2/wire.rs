@@ -109,6 +109,8 @@ pub fn hello(run_id: &str, id: NodeId) -> msgs::Uplink {
         reactivity_after_tx_end: 0,
         timer_unless_relayed: false,
         timer_msg_id: 0,
+        forged_downlinks: 0,
+        anomalies: 0,
         inputs: vec![],
         kinematics: vec![],
         cancel_tx: vec![],
