@@ -60,6 +60,14 @@ pub enum Hosting {
     },
 }
 
+/// A bound on the frames on air at once: every node's beacons at the highest rate,
+/// with retransmissions and relays (×4), times the longest airtime, plus slack.
+fn frames_on_air_bound(sc: &Scenario) -> u64 {
+    let max_rate = sc.config.rate_game.rates_hz.iter().copied().fold(sc.config.rate_game.initial_rate_hz, f64::max);
+    let airtime = sc.phy.airtime_for(crate::config::MAX_AIR_BYTES.min(sc.config.phy.beacon_bytes * 4)).as_secs_f64();
+    (sc.nodes() as f64 * max_rate * 4.0 * airtime).ceil() as u64 + 64
+}
+
 /// The memory a run of `sc` needs, by part: everything that grows with the number of
 /// vehicles, the simulated time and the deadline, plus a fixed base.
 pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
@@ -70,13 +78,24 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
     let deadline = sc.deadline.as_secs_f64();
     let per = |x: f64| x.max(0.0).ceil() as u64;
     let mut parts: Vec<(String, u64)> = vec![
-        (format!("fresh-information pairs ({v}² vehicles)"), 24 * v * v),
+        if v <= 2048 {
+            (format!("fresh-information pairs ({v}² vehicles)"), 16 * v * v)
+        } else {
+            // Sparse: the pairs that decode, bounded by the frames decoded (at most one
+            // entry of ~40 B per pair, and each vehicle hears at most its decode range).
+            (format!("fresh-information pairs (sparse, {v} vehicles)"), 40 * v * v.min(4096))
+        },
         (
+            // Per open beacon: a pair state per receiver (1 B) and the delays of the
+            // pairs it reached (16 B each, at most every receiver; above 4 096
+            // vehicles, at most 4 096: no beacon is decoded farther than its range).
             format!("open beacons ({v} vehicles × {v} receivers × the deadline)"),
-            v * v * (per(max_rate * deadline) + 2) * 17,
+            v * (per(max_rate * deadline) + 2) * (v + 16 * v.min(4096)),
         ),
-        (format!("density estimators ({n} nodes × {n})"), 16 * n * n),
-        (format!("frames on air ({n} × {n} links)"), 56 * n * n),
+        // Rolling: the senders heard within the window, at most every node (~32 B each).
+        (format!("density estimators ({n} nodes × their neighbours)"), 32 * n * n.min(4096)),
+        // At most one frame per node on air, each with 18 B of links per node.
+        (format!("frames on air ({n} × {n} links)"), 18 * n * n.min(1 + frames_on_air_bound(sc))),
         (
             "delay histograms".into(),
             8 * (crate::metrics::Histogram::MAX_BINS.min(per(deadline * 1e6) + 1) + 2 * 600_001),

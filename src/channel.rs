@@ -16,7 +16,8 @@ use crate::mobility::Kinematics;
 use crate::phy::mw_to_dbm;
 use crate::propagation::LinkMemory;
 use crate::protocol::{Downlink, ExternalInput, FrameKind, NodeId, RxInfo, TxRequest, Uplink};
-use crate::rng::{link_key, link_rng};
+use crate::queue::IndexedHeap;
+use crate::rng::{frame_key, link_key, LinkRng};
 use crate::scenario::Scenario;
 use crate::time::SimTime;
 use std::cmp::Reverse;
@@ -54,10 +55,8 @@ struct PendingTx {
     remaining: u32,
     /// Start of the countdown (first slot boundary), while counting.
     count_start: Option<SimTime>,
-    /// Scheduled fire instant, while counting.
+    /// Scheduled fire instant, while counting (also held in the engine's fire queue).
     fire_at: Option<SimTime>,
-    /// Bumped on every reschedule: stale fire events are ignored.
-    version: u64,
 }
 
 #[derive(Debug, Clone)]
@@ -70,8 +69,6 @@ struct Radio {
     busy: bool,
     idle_since: SimTime,
     pending: Option<PendingTx>,
-    /// The frame this receiver is locked on.
-    lock: Option<Lock>,
 }
 
 /// A receiver locked on a frame.
@@ -113,12 +110,17 @@ fn pair_index(a: usize, b: usize) -> usize {
     hi * (hi - 1) / 2 + lo
 }
 
-#[derive(Debug, Clone, Copy)]
-struct Link {
-    mw: f64,
-    distance_m: f64,
-    los: bool,
-    outcome: RxOutcome,
+/// The links of one frame to every node, as a structure of arrays (index: receiver).
+#[derive(Debug, Clone, Default)]
+struct Links {
+    /// Received power [mW].
+    mw: Vec<f64>,
+    /// Distance [m].
+    distance_m: Vec<f64>,
+    /// Line of sight.
+    los: Vec<bool>,
+    /// The reception's state, then its outcome.
+    outcome: Vec<RxOutcome>,
 }
 
 #[derive(Debug, Clone)]
@@ -127,16 +129,32 @@ struct OnAir {
     tx: NodeId,
     req: TxRequest,
     start: SimTime,
-    links: Vec<Link>,
+    links: Links,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Event {
-    /// Class 0: a frame ends (processed before any start at the same instant).
-    FrameEnd(u64),
-    /// Class 1: a pending transmission's countdown expires.
-    Fire(NodeId, u64),
+/// With parallel link evaluation on ([`set_link_threads`]), frames of scenarios with at
+/// least this many nodes have their links evaluated in chunks of [`LINK_CHUNK`] on the
+/// rayon pool of the caller; smaller ones in the calling thread. The results do not
+/// depend on it: every link draws from its own counter-based stream.
+pub const PARALLEL_MIN_NODES: usize = 384;
+
+static LINK_THREADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(1);
+
+/// Evaluate the links of a frame on `threads` threads of the rayon pool (engines built
+/// from now on; 1, the default, keeps them in the calling thread). Measured on a
+/// 2-core VM, waking the pool for every frame costs more than the links it shares out
+/// (README, "Scale"), so this is opt-in (`run --link-threads`).
+pub fn set_link_threads(threads: usize) {
+    LINK_THREADS.store(threads.max(1), std::sync::atomic::Ordering::Relaxed);
 }
+/// Links per parallel work item.
+const LINK_CHUNK: usize = 256;
+
+/// The summed received powers are maintained by adding each frame's powers when it
+/// starts and subtracting them when it ends; every this many frame ends they are
+/// recomputed exactly from the frames on air, which bounds the rounding drift (see
+/// [`ChannelEngine::interference_drift`]).
+pub const RESYNC_EVERY_ENDS: u32 = 64;
 
 /// Counters of the engine itself.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -157,17 +175,28 @@ pub struct ChannelEngine {
     sc: Arc<Scenario>,
     radios: Vec<Radio>,
     air: Vec<OnAir>,
-    events: BinaryHeap<Reverse<(SimTime, Event, u64)>>,
-    seq: u64,
+    /// Countdown expiries of pending transmissions, one per node (none stale).
+    fires: IndexedHeap,
+    /// Frame ends: (instant, frame id).
+    ends: BinaryHeap<Reverse<(SimTime, u64)>>,
     next_frame_id: u64,
     link_key: u64,
     now: SimTime,
     positions: Vec<(f64, f64)>,
+    /// The same positions as two arrays, for the link loop [m].
+    xs: Vec<f64>,
+    ys: Vec<f64>,
     positions_at: Option<SimTime>,
     out: Vec<(NodeId, Downlink)>,
-    link_pool: Vec<Vec<Link>>,
+    link_pool: Vec<Links>,
     /// Summed received power of the frames on air, per node [mW] (hot, kept apart).
     total_mw: Vec<f64>,
+    /// Sum of the magnitudes added to and subtracted from `total_mw` since the last
+    /// exact recomputation, per node [mW]: the scale of its rounding error.
+    ops_mw: Vec<f64>,
+    /// Additions and subtractions since the last exact recomputation.
+    ops_since_resync: u64,
+    ends_since_resync: u32,
     /// The MAC's carrier sense, per node (the rule of `phy.carrier_sense`).
     sensed: Vec<bool>,
     /// The CBR meter's state, per node: transmitting or summed power ≥ the CBR threshold.
@@ -178,8 +207,14 @@ pub struct ChannelEngine {
     odo: Vec<Odometer>,
     /// Whether the node is transmitting (hot copy of `Radio::transmitting`).
     on_air: Vec<bool>,
+    /// The frame each receiver is locked on.
+    locks: Vec<Option<Lock>>,
+    /// Scratch: the nodes starting a frame in this instant.
+    starting: Vec<bool>,
     /// Nodes marked down: their radio is silent and they receive nothing.
     down: Vec<bool>,
+    /// Evaluate links on the rayon pool from this many nodes on (None: never).
+    parallel_from: Option<usize>,
     /// Ground-truth metrics.
     pub metrics: Metrics,
     /// Engine counters.
@@ -200,7 +235,6 @@ impl ChannelEngine {
                 busy: false,
                 idle_since: SimTime::ZERO,
                 pending: None,
-                lock: None,
             })
             .collect();
         ChannelEngine {
@@ -208,15 +242,20 @@ impl ChannelEngine {
             metrics: Metrics::new(&sc),
             radios,
             air: Vec::new(),
-            events: BinaryHeap::new(),
-            seq: 0,
+            fires: IndexedHeap::new(n),
+            ends: BinaryHeap::new(),
             next_frame_id: 0,
             now: SimTime::ZERO,
             positions: vec![(0.0, 0.0); n],
+            xs: vec![0.0; n],
+            ys: vec![0.0; n],
             positions_at: None,
             out: Vec::new(),
             link_pool: Vec::new(),
             total_mw: vec![0.0; n],
+            ops_mw: vec![0.0; n],
+            ops_since_resync: 0,
+            ends_since_resync: 0,
             sensed: vec![false; n],
             cbr_busy: vec![false; n],
             link_mem: match sc.propagation.shadowing() {
@@ -225,11 +264,20 @@ impl ChannelEngine {
             },
             odo: vec![Odometer::default(); n],
             on_air: vec![false; n],
+            locks: vec![None; n],
+            starting: vec![false; n],
             down: vec![false; n],
+            parallel_from: (LINK_THREADS.load(std::sync::atomic::Ordering::Relaxed) > 1).then_some(PARALLEL_MIN_NODES),
             stats: EngineStats::default(),
             inputs: Vec::new(),
             sc,
         }
+    }
+
+    /// Evaluate links on the caller's rayon pool for scenarios of at least `min_nodes`
+    /// nodes (None: always in the calling thread). Results are the same either way.
+    pub fn set_parallel_links(&mut self, min_nodes: Option<usize>) {
+        self.parallel_from = min_nodes;
     }
 
     /// The scenario.
@@ -252,27 +300,19 @@ impl ChannelEngine {
         self.radios.get(node as usize).is_some_and(|r| r.busy)
     }
 
-    fn push(&mut self, t: SimTime, e: Event) {
-        self.seq += 1;
-        self.events.push(Reverse((t, e, self.seq)));
-    }
-
-    fn is_live(&self, e: &Event) -> bool {
-        match *e {
-            Event::FrameEnd(_) => true,
-            Event::Fire(n, v) => self.radios[n as usize].pending.as_ref().is_some_and(|p| p.version == v),
-        }
-    }
-
-    /// The instant of the next channel event, if any (stale events are skipped).
+    /// The instant of the next channel event, if any.
     pub fn next_event_time(&mut self) -> Option<SimTime> {
-        while let Some(Reverse((t, e, _))) = self.events.peek() {
-            if self.is_live(e) {
-                return Some(*t);
-            }
-            self.events.pop();
+        let end = self.ends.peek().map(|Reverse((t, _))| *t);
+        let fire = self.fires.peek().map(|(t, _)| t);
+        match (end, fire) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
         }
-        None
+    }
+
+    /// Events held in the engine's queues (frame ends and countdowns): every one live.
+    pub fn queued_events(&self) -> usize {
+        self.ends.len() + self.fires.len()
     }
 
     /// Apply one uplink of node `from` at the current instant.
@@ -296,15 +336,12 @@ impl ChannelEngine {
             }
             Uplink::Tx(req) => {
                 let radio = &mut self.radios[from as usize];
-                let version = match radio.pending.take() {
-                    Some(old) => {
-                        self.stats.replaced_requests += 1;
-                        old.version + 1
-                    }
-                    None => 0,
-                };
+                if radio.pending.take().is_some() {
+                    self.stats.replaced_requests += 1;
+                    self.fires.remove(from);
+                }
                 let remaining = req.backoff_slots;
-                radio.pending = Some(PendingTx { req, remaining, count_start: None, fire_at: None, version });
+                radio.pending = Some(PendingTx { req, remaining, count_start: None, fire_at: None });
                 self.schedule(from, now, true);
             }
             Uplink::Input { input, dropped } => {
@@ -315,6 +352,7 @@ impl ChannelEngine {
                 let radio = &mut self.radios[from as usize];
                 if radio.pending.as_ref().is_some_and(|p| p.req.req_id == req_id) {
                     radio.pending = None;
+                    self.fires.remove(from);
                     self.stats.cancelled_requests += 1;
                 }
             }
@@ -335,6 +373,7 @@ impl ChannelEngine {
         let Some(r) = self.radios.get_mut(node as usize) else { return };
         if r.pending.take().is_some() {
             self.stats.cancelled_requests += 1;
+            self.fires.remove(node);
         }
         self.down[node as usize] = true;
         self.metrics.mark_down(node, self.now);
@@ -446,9 +485,7 @@ impl ChannelEngine {
         let fire = SimTime(start.0 + remaining as u64 * slot);
         p.count_start = Some(start);
         p.fire_at = Some(fire);
-        p.version += 1;
-        let v = p.version;
-        self.push(fire, Event::Fire(node, v));
+        self.fires.set(node, fire);
     }
 
     /// Freeze a node's countdown because its medium went busy at `now`.
@@ -463,14 +500,17 @@ impl ChannelEngine {
             }
             p.count_start = None;
             p.fire_at = None;
-            p.version += 1;
+            self.fires.remove(node);
         }
     }
 
     fn ensure_positions(&mut self, t: SimTime) {
         if self.positions_at != Some(t) {
-            for (p, r) in self.positions.iter_mut().zip(&self.radios) {
-                *p = r.kin.position_at(t);
+            for (j, r) in self.radios.iter().enumerate() {
+                let p = r.kin.position_at(t);
+                self.positions[j] = p;
+                self.xs[j] = p.0;
+                self.ys[j] = p.1;
             }
             self.positions_at = Some(t);
         }
@@ -482,18 +522,18 @@ impl ChannelEngine {
         let busy_mw = self.sc.phy.busy_mw;
         let cbr_mw = self.sc.cbr_mw;
         let locks_busy = self.sc.phy.carrier_sense == CarrierSense::ReceiverBusy;
-        if self.air.is_empty() {
-            // Exact zero when nothing is on air: no rounding residue survives.
-            self.total_mw.iter_mut().for_each(|t| *t = 0.0);
-        }
         for j in 0..self.radios.len() {
+            // The common case, nothing changed, in a tight loop over the hot arrays.
             let energy = self.total_mw[j];
             let cbr = self.on_air[j] || energy >= cbr_mw;
+            let busy = self.on_air[j] || energy >= busy_mw || (locks_busy && self.locks[j].is_some());
+            if cbr == self.cbr_busy[j] && busy == self.sensed[j] {
+                continue;
+            }
             if cbr != self.cbr_busy[j] {
                 self.cbr_busy[j] = cbr;
                 self.metrics.on_busy(j as NodeId, now, cbr);
             }
-            let busy = self.on_air[j] || energy >= busy_mw || (locks_busy && self.radios[j].lock.is_some());
             if busy != self.sensed[j] {
                 self.sensed[j] = busy;
                 let r = &mut self.radios[j];
@@ -513,13 +553,13 @@ impl ChannelEngine {
     pub fn advance(&mut self, t: SimTime) -> Vec<(NodeId, Downlink)> {
         debug_assert!(t >= self.now);
         self.now = t;
-        // Events are ordered by (time, kind): every frame end at `t` precedes every start.
+        // Every frame end at `t` precedes every start, in frame-id order.
         let mut ended = false;
-        while let Some(Reverse((et, Event::FrameEnd(id), _))) = self.events.peek().copied() {
+        while let Some(&Reverse((et, id))) = self.ends.peek() {
             if et != t {
                 break;
             }
-            self.events.pop();
+            self.ends.pop();
             self.end_frame(id, t);
             ended = true;
         }
@@ -528,23 +568,83 @@ impl ChannelEngine {
             self.update_sensing(t);
         }
         let mut batch: Vec<NodeId> = Vec::new();
-        while let Some(Reverse((et, e, _))) = self.events.peek().copied() {
-            if et != t {
+        while let Some((ft, n)) = self.fires.peek() {
+            if ft != t {
                 break;
             }
-            self.events.pop();
-            if let Event::Fire(n, _) = e {
-                if self.is_live(&e) {
-                    batch.push(n);
-                }
-            }
+            self.fires.pop();
+            batch.push(n);
         }
         if !batch.is_empty() {
-            batch.sort_unstable();
-            batch.dedup();
+            // Popped in (instant, node) order: already sorted and distinct.
             self.start_frames(&batch, t);
         }
         std::mem::take(&mut self.out)
+    }
+
+    /// Evaluate the links of a frame from node `i` (its `tx_seq`-th transmission) at
+    /// `tx_mw` to every node: distance, LOS state and received power.
+    fn eval_links(&mut self, i: NodeId, tx_seq: u64, tx_mw: f64, t: SimTime, links: &mut Links) {
+        let n = self.radios.len();
+        let iu = i as usize;
+        let (xi, yi) = (self.xs[iu], self.ys[iu]);
+        links.mw.resize(n, 0.0);
+        links.distance_m.resize(n, 0.0);
+        links.los.resize(n, true);
+        links.outcome.clear();
+        links.outcome.resize(n, RxOutcome::BelowSnr);
+        // Distances: a loop the compiler vectorises.
+        for ((d, &x), &y) in links.distance_m.iter_mut().zip(&self.xs).zip(&self.ys) {
+            let (dx, dy) = (x - xi, y - yi);
+            *d = (dx * dx + dy * dy).sqrt();
+        }
+        let fk = frame_key(self.link_key, i, tx_seq);
+        let prop = &self.sc.propagation;
+        let same_street = prop.model() == crate::config::LosModel::SameStreet;
+        if !self.link_mem.is_empty() {
+            // Correlated channel: each link updates its pair's memory (serial).
+            let odo_i = self.odo[iu].at(t);
+            for j in 0..n {
+                if j == iu {
+                    continue;
+                }
+                let d = links.distance_m[j];
+                let same = same_street && self.sc.grid.same_street((xi, yi), (self.xs[j], self.ys[j]));
+                let mut rng = LinkRng::new(fk, j as u32);
+                let mem = &mut self.link_mem[pair_index(iu, j)];
+                let (los, gain) = prop.draw_gain_correlated(mem, odo_i + self.odo[j].at(t), d, same, &mut rng);
+                links.los[j] = los;
+                links.mw[j] = tx_mw * gain;
+            }
+        } else {
+            let grid = &self.sc.grid;
+            let (xs, ys) = (&self.xs, &self.ys);
+            let chunk = |j0: usize, mw: &mut [f64], los: &mut [bool], dist: &[f64]| {
+                for (k, ((m, l), &d)) in mw.iter_mut().zip(los.iter_mut()).zip(dist).enumerate() {
+                    let j = j0 + k;
+                    let same = same_street && grid.same_street((xi, yi), (xs[j], ys[j]));
+                    let (los, gain) = prop.draw_gain(d, same, &mut LinkRng::new(fk, j as u32));
+                    *l = los;
+                    *m = tx_mw * gain;
+                }
+            };
+            if self.parallel_from.is_some_and(|m| n >= m) && rayon::current_num_threads() > 1 {
+                use rayon::prelude::*;
+                links
+                    .mw
+                    .par_chunks_mut(LINK_CHUNK)
+                    .zip(links.los.par_chunks_mut(LINK_CHUNK))
+                    .zip(links.distance_m.par_chunks(LINK_CHUNK))
+                    .enumerate()
+                    .for_each(|(c, ((mw, los), dist))| chunk(c * LINK_CHUNK, mw, los, dist));
+            } else {
+                chunk(0, &mut links.mw, &mut links.los, &links.distance_m);
+            }
+        }
+        links.mw[iu] = 0.0;
+        links.distance_m[iu] = 0.0;
+        links.los[iu] = true;
+        links.outcome[iu] = RxOutcome::Own;
     }
 
     fn start_frames(&mut self, batch: &[NodeId], t: SimTime) {
@@ -555,42 +655,20 @@ impl ChannelEngine {
         let n = self.radios.len();
         let first_new = self.air.len();
         for &i in batch {
-            let p = self.radios[i as usize].pending.take().expect("live fire has a request");
+            let p = self.radios[i as usize].pending.take().expect("a queued countdown has a request");
             let id = self.next_frame_id;
             self.next_frame_id += 1;
             let r = &mut self.radios[i as usize];
             let tx_seq = r.tx_seq;
             r.tx_seq += 1;
-            let (xi, yi) = self.positions[i as usize];
             let tx_mw = crate::phy::dbm_to_mw(p.req.tx_power_dbm);
             let mut links = self.link_pool.pop().unwrap_or_default();
-            links.clear();
-            links.reserve(n);
-            let correlated = !self.link_mem.is_empty();
-            let odo_i = if correlated { self.odo[i as usize].at(t) } else { 0.0 };
-            let prop = &self.sc.propagation;
-            for j in 0..n {
-                if j == i as usize {
-                    links.push(Link { mw: 0.0, distance_m: 0.0, los: true, outcome: RxOutcome::Own });
-                    continue;
-                }
-                let (xj, yj) = self.positions[j];
-                let (dx, dy) = (xj - xi, yj - yi);
-                let d = (dx * dx + dy * dy).sqrt();
-                let same =
-                    prop.model() == crate::config::LosModel::SameStreet && self.sc.grid.same_street((xi, yi), (xj, yj));
-                let mut rng = link_rng(self.link_key, i, tx_seq, j as u32);
-                let (los, gain) = if correlated {
-                    let mem = &mut self.link_mem[pair_index(i as usize, j)];
-                    prop.draw_gain_correlated(mem, odo_i + self.odo[j].at(t), d, same, &mut rng)
-                } else {
-                    prop.draw_gain(d, same, &mut rng)
-                };
-                links.push(Link { mw: tx_mw * gain, distance_m: d, los, outcome: RxOutcome::BelowSnr });
+            self.eval_links(i, tx_seq, tx_mw, t, &mut links);
+            for ((tot, ops), &m) in self.total_mw.iter_mut().zip(self.ops_mw.iter_mut()).zip(&links.mw) {
+                *tot += m;
+                *ops += m;
             }
-            for (t, l) in self.total_mw.iter_mut().zip(&links) {
-                *t += l.mw;
-            }
+            self.ops_since_resync += 1;
             let airtime = if p.req.frame.air_bytes == self.sc.config.phy.beacon_bytes {
                 self.sc.phy.airtime
             } else {
@@ -602,95 +680,154 @@ impl ChannelEngine {
             self.air.push(OnAir { id, tx: i, req: p.req, start: t, links });
             self.radios[i as usize].transmitting = Some(id);
             self.on_air[i as usize] = true;
-            self.push(end, Event::FrameEnd(id));
+            self.ends.push(Reverse((end, id)));
         }
         let min_rx = crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm);
         let noise = self.sc.phy.noise_mw;
         let phy = self.sc.phy;
+        for &i in batch {
+            self.starting[i as usize] = true;
+        }
+        let single = first_new + 1 == self.air.len();
         for j in 0..n {
-            let transmitting_new = batch.binary_search(&(j as NodeId)).is_ok();
-            let r = &mut self.radios[j];
-            if transmitting_new {
+            if self.starting[j] {
                 // Half duplex: whatever it was receiving is lost, and so are the new frames.
-                if let Some(lock) = r.lock.take() {
+                if let Some(lock) = self.locks[j].take() {
                     if let Some(f) = self.air.iter_mut().find(|f| f.id == lock.frame) {
-                        f.links[j].outcome = RxOutcome::HalfDuplex;
+                        f.links.outcome[j] = RxOutcome::HalfDuplex;
                     }
                 }
                 for f in &mut self.air[first_new..] {
                     if f.tx as usize != j {
-                        let l = &mut f.links[j];
-                        l.outcome = if l.mw < min_rx { RxOutcome::BelowSnr } else { RxOutcome::HalfDuplex };
+                        f.links.outcome[j] =
+                            if f.links.mw[j] < min_rx { RxOutcome::BelowSnr } else { RxOutcome::HalfDuplex };
                     }
                 }
                 continue;
             }
-            let already_tx = r.transmitting.is_some();
+            let lock = &mut self.locks[j];
+            if single && lock.is_none() && self.air[first_new].links.mw[j] < min_rx {
+                // The common case: one new frame, too weak to detect, at an idle receiver
+                // (its outcome is already "below SNR"), and no SINR to update.
+                continue;
+            }
+            // Not starting now: transmitting means an older frame.
+            let already_tx = self.on_air[j];
             // Candidates to lock on: the strongest new frame that clears the SNR threshold;
             // a receiver already locked is busy (unless a new frame captures it).
             let mut best: Option<(usize, f64)> = None;
             let mut capture: Option<(usize, f64)> = None;
-            let capture_floor = match r.lock {
+            let capture_floor = match *lock {
                 Some(l) if phy.capture && t.saturating_since(l.start) < phy.capture_window => {
                     Some(l.mw * phy.capture_margin_lin)
                 }
                 _ => None,
             };
             for (k, f) in self.air[first_new..].iter_mut().enumerate() {
-                let l = &mut f.links[j];
-                if l.mw < min_rx {
-                    l.outcome = RxOutcome::BelowSnr;
+                let mw = f.links.mw[j];
+                let o = &mut f.links.outcome[j];
+                if mw < min_rx {
+                    *o = RxOutcome::BelowSnr;
                 } else if already_tx {
-                    l.outcome = RxOutcome::HalfDuplex;
-                } else if r.lock.is_some() {
-                    l.outcome = RxOutcome::ReceiverBusy;
-                    if capture_floor.is_some_and(|c| l.mw >= c) && capture.is_none_or(|(_, b)| l.mw > b) {
-                        capture = Some((k, l.mw));
+                    *o = RxOutcome::HalfDuplex;
+                } else if lock.is_some() {
+                    *o = RxOutcome::ReceiverBusy;
+                    if capture_floor.is_some_and(|c| mw >= c) && capture.is_none_or(|(_, b)| mw > b) {
+                        capture = Some((k, mw));
                     }
                 } else {
-                    l.outcome = RxOutcome::SinrCollision;
-                    if best.is_none_or(|(_, b)| l.mw > b) {
-                        best = Some((k, l.mw));
+                    *o = RxOutcome::SinrCollision;
+                    if best.is_none_or(|(_, b)| mw > b) {
+                        best = Some((k, mw));
                     }
                 }
             }
             if let Some((k, _)) = capture {
                 // The stronger frame takes the receiver; the one it was on is lost.
-                if let Some(old) = r.lock.take() {
+                if let Some(old) = lock.take() {
                     if let Some(f) = self.air.iter_mut().find(|f| f.id == old.frame) {
-                        f.links[j].outcome = RxOutcome::SinrCollision;
+                        f.links.outcome[j] = RxOutcome::SinrCollision;
                     }
                 }
                 best = Some((k, 0.0));
             }
             if let Some((k, _)) = best {
                 let f = &mut self.air[first_new + k];
-                f.links[j].outcome = RxOutcome::Locked;
-                r.lock = Some(Lock { frame: f.id, min_sinr: f64::INFINITY, start: t, mw: f.links[j].mw });
+                f.links.outcome[j] = RxOutcome::Locked;
+                *lock = Some(Lock { frame: f.id, min_sinr: f64::INFINITY, start: t, mw: f.links.mw[j] });
             }
-            // Minimum SINR of the locked frame, with the interference now on air.
-            if let Some(lock) = r.lock.as_mut() {
-                let mut signal = 0.0;
-                let mut interference = 0.0;
-                for f in &self.air {
-                    if f.id == lock.frame {
-                        signal = f.links[j].mw;
-                    } else {
-                        interference += f.links[j].mw;
-                    }
-                }
-                let sinr = signal / (noise + interference);
-                lock.min_sinr = lock.min_sinr.min(sinr);
+            // Minimum SINR of the locked frame: the interference is everything on air at
+            // this receiver but the locked frame, from the maintained total (O(1)).
+            if let Some(l) = lock.as_mut() {
+                let interference = (self.total_mw[j] - l.mw).max(0.0);
+                let sinr = l.mw / (noise + interference);
+                l.min_sinr = l.min_sinr.min(sinr);
             }
+        }
+        for &i in batch {
+            self.starting[i as usize] = false;
         }
         self.update_sensing(t);
     }
 
+    /// Recompute the summed powers exactly from the frames on air (in air order), and
+    /// restart the drift accounting.
+    fn resync_totals(&mut self) {
+        self.total_mw.iter_mut().for_each(|x| *x = 0.0);
+        for f in &self.air {
+            for (tot, &m) in self.total_mw.iter_mut().zip(&f.links.mw) {
+                *tot += m;
+            }
+        }
+        self.ops_mw.copy_from_slice(&self.total_mw);
+        self.ops_since_resync = 0;
+        self.ends_since_resync = 0;
+    }
+
+    /// The rounding drift of the maintained summed powers: (the largest difference
+    /// between a node's maintained total and its exact recomputation from the frames
+    /// on air [mW], the bound it must stay within [mW]). The bound is the classical
+    /// one for recursive summation, γ_k·Σ|x| with γ_k = k·u/(1 − k·u), u = 2⁻⁵³, k the
+    /// additions since the last recomputation plus the frames on air, and Σ|x| the
+    /// magnitudes added and subtracted since then plus those of the recomputation.
+    /// Recomputations happen every [`RESYNC_EVERY_ENDS`] frame ends and whenever the
+    /// air empties, so k stays bounded; the largest relative error the drift can cause
+    /// in an SINR is the bound over the noise floor.
+    pub fn interference_drift(&self) -> (f64, f64) {
+        let k = (self.ops_since_resync + self.air.len() as u64 + 1) as f64;
+        let u = f64::EPSILON / 2.0;
+        let gamma = k * u / (1.0 - k * u);
+        let (mut worst, mut bound) = (0.0f64, 0.0f64);
+        for j in 0..self.total_mw.len() {
+            let exact: f64 = self.air.iter().map(|f| f.links.mw[j]).sum();
+            let scale: f64 = self.ops_mw[j] + exact;
+            let err = (self.total_mw[j] - exact).abs();
+            if err - gamma * scale > worst - bound {
+                worst = err;
+                bound = gamma * scale;
+            }
+        }
+        (worst, bound)
+    }
+
     fn end_frame(&mut self, id: u64, t: SimTime) {
         let Some(pos) = self.air.iter().position(|f| f.id == id) else { return };
-        let f = self.air.remove(pos);
-        for (t, l) in self.total_mw.iter_mut().zip(&f.links) {
-            *t -= l.mw;
+        let mut f = self.air.remove(pos);
+        self.ends_since_resync += 1;
+        if self.air.is_empty() {
+            // Exact zero when nothing is on air: no rounding residue survives.
+            self.total_mw.iter_mut().for_each(|x| *x = 0.0);
+            self.ops_mw.iter_mut().for_each(|x| *x = 0.0);
+            self.ops_since_resync = 0;
+            self.ends_since_resync = 0;
+        } else if self.ends_since_resync >= RESYNC_EVERY_ENDS {
+            self.resync_totals();
+        } else {
+            for ((tot, ops), &m) in self.total_mw.iter_mut().zip(self.ops_mw.iter_mut()).zip(&f.links.mw) {
+                *tot -= m;
+                *ops += m;
+            }
+            self.ops_since_resync += 1;
         }
         let tx = f.tx as usize;
         self.radios[tx].transmitting = None;
@@ -701,42 +838,44 @@ impl ChannelEngine {
         // A frame weaker than this could not be decoded even alone: whatever else
         // happened at the receiver, its loss is "below SNR".
         let alone_mw = (th * noise).max(crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm));
-        for (j, l) in f.links.iter().enumerate() {
+        let Links { mw, distance_m, los, outcome } = &mut f.links;
+        for j in 0..mw.len() {
             if j == tx || self.down[j] {
                 continue;
             }
-            let mut outcome = l.outcome;
+            let mut o = outcome[j];
             let mut sinr_lin = 0.0;
-            if outcome == RxOutcome::Locked {
-                let r = &mut self.radios[j];
-                match r.lock {
-                    Some(lock) if lock.frame == id => {
-                        r.lock = None;
-                        sinr_lin = lock.min_sinr;
-                        outcome = if lock.min_sinr >= th { RxOutcome::Decoded } else { RxOutcome::SinrCollision };
+            if o == RxOutcome::Locked {
+                let lock = &mut self.locks[j];
+                match *lock {
+                    Some(l) if l.frame == id => {
+                        *lock = None;
+                        sinr_lin = l.min_sinr;
+                        o = if l.min_sinr >= th { RxOutcome::Decoded } else { RxOutcome::SinrCollision };
                     }
-                    _ => outcome = RxOutcome::HalfDuplex,
+                    _ => o = RxOutcome::HalfDuplex,
                 }
             }
-            if outcome != RxOutcome::Decoded && l.mw < alone_mw {
-                outcome = RxOutcome::BelowSnr;
+            if o != RxOutcome::Decoded && mw[j] < alone_mw {
+                o = RxOutcome::BelowSnr;
             }
-            self.metrics.on_reception(&f.req.frame, f.tx, j as NodeId, l.distance_m, f.start, t, outcome);
-            if outcome == RxOutcome::Decoded {
+            outcome[j] = o;
+            if o == RxOutcome::Decoded {
                 self.out.push((
                     j as NodeId,
                     Downlink::Rx(RxInfo {
                         t,
                         frame: f.req.frame,
-                        rx_power_dbm: mw_to_dbm(l.mw),
+                        rx_power_dbm: mw_to_dbm(mw[j]),
                         sinr_db: mw_to_dbm(sinr_lin),
-                        distance_m: l.distance_m,
-                        los: l.los,
+                        distance_m: distance_m[j],
+                        los: los[j],
                         payload: f.req.payload.clone(),
                     }),
                 ));
             }
         }
+        self.metrics.on_frame_end(&f.req.frame, f.tx, distance_m, outcome, &self.down, f.start, t);
         self.link_pool.push(f.links);
     }
 

@@ -5,7 +5,8 @@
 //!
 //! * the sans-IO core, free of async runtimes, DDS, wall clocks and OS randomness:
 //!   [`time`], [`rng`], [`phy`], [`propagation`], [`mobility`], [`mac`], [`games`],
-//!   [`node`] (vehicle and RSU machines), [`channel`] (the air), [`metrics`];
+//!   [`node`] (vehicle and RSU machines), [`channel`] (the air), [`metrics`], and the
+//!   indexed event [`queue`] under the engine and the direct driver;
 //! * the [`protocol`] between nodes and the channel, the same on every transport;
 //! * [`config`] and [`scenario`]: TOML in, validated parameters out;
 //! * [`driver`]s that run the machines (direct and ROS 2), [`output`], the [`record`]
@@ -30,6 +31,7 @@ pub mod phy;
 pub mod plot;
 pub mod propagation;
 pub mod protocol;
+pub mod queue;
 pub mod record;
 pub mod rng;
 pub mod ros2;

@@ -47,26 +47,45 @@ impl CwRule {
 }
 
 /// N_est: the number of distinct senders decoded within the last window.
+///
+/// Rolling and sparse: it holds the senders heard within the window only (the last
+/// instant each was heard), so its size follows the neighbourhood, not the scenario.
+/// Senders whose last frame left the window of the latest observation are dropped
+/// once they make up half of what it holds (amortised O(1) per observation), so
+/// observations must come in non-decreasing time, as a node's receptions do.
 #[derive(Debug, Clone)]
 pub struct DensityEstimator {
     window: SimDuration,
-    last_heard: Vec<Option<SimTime>>,
+    nodes: u32,
+    heard: crate::rng::IdHashMap<u32, SimTime>,
+    prune_at: usize,
 }
 
 impl DensityEstimator {
     /// An estimator for senders with ids below `nodes`.
     pub fn new(window: SimDuration, nodes: usize) -> DensityEstimator {
-        DensityEstimator { window, last_heard: vec![None; nodes] }
+        DensityEstimator { window, nodes: nodes.min(u32::MAX as usize) as u32, heard: Default::default(), prune_at: 16 }
     }
     /// A frame from `sender` was decoded at `t`.
     pub fn observe(&mut self, sender: u32, t: SimTime) {
-        if let Some(slot) = self.last_heard.get_mut(sender as usize) {
-            *slot = Some(slot.map_or(t, |old| old.max(t)));
+        if sender < self.nodes {
+            let h = self.heard.entry(sender).or_insert(t);
+            *h = (*h).max(t);
+            if self.heard.len() >= self.prune_at {
+                let w = self.window.0;
+                self.heard.retain(|_, h| *h > t || t.0 - h.0 < w);
+                self.prune_at = 2 * self.heard.len() + 16;
+            }
         }
     }
     /// N_est at `t`: senders heard in (t − window, t].
     pub fn count(&self, t: SimTime) -> u32 {
-        self.last_heard.iter().filter(|h| matches!(h, Some(h) if *h <= t && t.0 - h.0 < self.window.0)).count() as u32
+        let w = self.window.0;
+        self.heard.values().filter(|h| **h <= t && t.0 - h.0 < w).count() as u32
+    }
+    /// Senders held now (the estimator's memory).
+    pub fn held(&self) -> usize {
+        self.heard.len()
     }
 }
 

@@ -231,6 +231,11 @@ struct RunArgs {
     /// (ros2), or all machines in one thread (direct).
     #[arg(long, value_enum, default_value = "ros2")]
     transport: TransportArg,
+    /// Threads that evaluate each frame's links (scenarios of 384 nodes or more; the
+    /// results are identical for any count). 1 by default: on 2 cores, waking a pool
+    /// for every frame costs more than it saves (README, "Scale")
+    #[arg(long, default_value_t = 1)]
+    link_threads: usize,
     #[command(flatten)]
     ros2: Ros2Args,
     /// Output directory for summary.json, the CSVs, scenario.toml and
@@ -302,6 +307,11 @@ struct BenchArgs {
     /// Which transports to measure (ros2 speaks DDS: run it inside lo-netns here).
     #[arg(long, value_enum, default_value = "both")]
     transport: BenchTransport,
+    /// Add the scale cases: 10 000 vehicles on the direct transport (2 s simulated),
+    /// and 200 / 500 / 1 000 / 2 000 vehicles on ros2 (long: minutes per case; a case
+    /// that cannot start, such as 2 000 nodes above the descriptor limit, is reported).
+    #[arg(long)]
+    scale: bool,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -584,6 +594,16 @@ fn ros2_outcome(r: Result<(v2x_emu::driver::RunResult, ros2::TransportStats), ro
 }
 
 fn cmd_run(a: RunArgs) -> Result<()> {
+    if a.link_threads == 0 || a.link_threads > 256 {
+        bail!("--link-threads {}: allowed range is [1, 256]", a.link_threads);
+    }
+    if a.link_threads > 1 {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(a.link_threads)
+            .build_global()
+            .context("--link-threads: building the thread pool")?;
+        v2x_emu::channel::set_link_threads(a.link_threads);
+    }
     if let Some(dir) = &a.replay {
         return cmd_replay(dir, &a);
     }
@@ -772,37 +792,52 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
         Ok(Arc::new(Scenario::new(&c)?))
     };
     if a.transport != BenchTransport::Ros2 {
-        println!("direct transport, single thread, {} s simulated per case, best of {}", a.duration, a.repeat);
         println!(
-            "{:>8} {:>8} {:>10} {:>12} {:>10} {:>12} {:>10} {:>12}",
-            "vehicles", "radius_m", "wall_s", "RTF", "frames", "links/s", "instants", "answer_inst"
+            "direct transport, single thread, {} s simulated per case (10 000 vehicles: 2 s), best of {}",
+            a.duration, a.repeat
         );
-        for (v, r) in [(20u32, 250.0), (40, 250.0), (80, 250.0), (80, 1000.0)] {
-            let sc = scenario(v, r)?;
+        println!(
+            "{:>8} {:>8} {:>10} {:>10} {:>10} {:>12} {:>10} {:>8} {:>10} {:>10}",
+            "vehicles", "radius_m", "sim_s", "wall_s", "RTF", "frames", "links/s", "floor_s", "x_floor", "rss_mb"
+        );
+        let mut cases = vec![(20u32, 250.0, a.duration), (80, 250.0, a.duration), (80, 1000.0, a.duration)];
+        cases.extend([(200, 500.0, a.duration), (500, 500.0, a.duration), (1000, 1000.0, a.duration)]);
+        if a.scale {
+            cases.push((10_000, 3162.0, 2.0));
+        }
+        for (v, r, dur) in cases {
+            let mut sc = scenario(v, r)?;
+            if dur != a.duration {
+                let mut c = sc.config.clone();
+                c.duration_s = dur;
+                sc = Arc::new(Scenario::new(&c)?);
+            }
             let mut best = f64::INFINITY;
             let mut frames = 0;
-            let mut steps = (0, 0);
             for _ in 0..a.repeat.max(1) {
                 let t0 = Instant::now();
                 let mut net = direct::DirectNetwork::new(sc.clone());
                 net.run_until_end(|_| true);
                 best = best.min(t0.elapsed().as_secs_f64());
                 frames = net.channel.metrics.frames.transmitted;
-                steps = (net.steps, net.answer_steps);
             }
             let links = frames as f64 * (sc.nodes() as f64 - 1.0);
+            let floor = link_floor_s(&sc, links);
             println!(
-                "{:>8} {:>8} {:>10.3} {:>12.1} {:>10} {:>12.3e} {:>10} {:>12}",
+                "{:>8} {:>8} {:>10} {:>10.3} {:>10.2} {:>12} {:>10.3e} {:>8.3} {:>10.2} {:>10.0}",
                 v,
                 r,
+                dur,
                 best,
-                a.duration / best,
+                dur / best,
                 frames,
                 links / best,
-                steps.0,
-                steps.1
+                floor,
+                best / floor,
+                peak_rss_mb()
             );
         }
+        println!("floor_s: the link arithmetic alone for the same links (distance, the link's draws, path loss and gain) in one thread; x_floor = wall_s / floor_s; rss_mb: the bench process's peak so far");
     }
     if a.transport != BenchTransport::Direct {
         let (domain_id, discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;
@@ -811,12 +846,23 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             a.duration, a.repeat
         );
         println!(
-            "{:>8} {:>8} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12}",
-            "vehicles", "radius_m", "wall_s", "RTF", "direct_wall", "round_trips", "node_steps", "identical"
+            "{:>8} {:>8} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}",
+            "vehicles",
+            "radius_m",
+            "wall_s",
+            "RTF",
+            "direct_wall",
+            "round_trips",
+            "node_steps",
+            "identical",
+            "startup_s"
         );
-        for (v, r) in [(20u32, 250.0), (80, 250.0)] {
+        let mut cases = vec![(20u32, 250.0), (80, 250.0)];
+        if a.scale {
+            cases.extend([(200, 500.0), (500, 500.0), (1000, 1000.0), (2000, 1000.0)]);
+        }
+        for (v, r) in cases {
             let sc = scenario(v, r)?;
-            let reference = direct::run(sc.clone(), |_| true);
             let mut best = f64::INFINITY;
             let mut last = None;
             for rep in 0..a.repeat.max(1) {
@@ -828,13 +874,29 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                     discovery,
                 );
                 opts.node_timeout = std::time::Duration::from_secs(30);
+                opts.start_timeout = std::time::Duration::from_secs(120);
                 let t0 = Instant::now();
-                let (res, ts) =
-                    ros2::run(sc.clone(), opts, Arc::new(AtomicBool::new(false)), |_| {}).map_err(|f| f.error)?;
+                // Start-up: from the call to the first step (the first progress report).
+                let first = std::sync::Mutex::new(None::<f64>);
+                let out = ros2::run(sc.clone(), opts, Arc::new(AtomicBool::new(false)), |_| {
+                    let mut f = first.lock().expect("not poisoned");
+                    f.get_or_insert_with(|| t0.elapsed().as_secs_f64());
+                });
+                let (res, ts) = match out {
+                    Ok(x) => x,
+                    Err(f) if v > 80 => {
+                        println!("{:>8} {:>8} failed: {}", v, r, f.error);
+                        last = None;
+                        break;
+                    }
+                    Err(f) => return Err(f.error.into()),
+                };
                 best = best.min(t0.elapsed().as_secs_f64());
-                last = Some((res, ts));
+                let startup = first.lock().expect("not poisoned").unwrap_or(f64::NAN);
+                last = Some((res, ts, startup));
             }
-            let (res, ts) = last.expect("at least one repetition");
+            let Some((res, ts, startup)) = last else { continue };
+            let reference = direct::run(sc.clone(), |_| true);
             let strip = |s: &Summary| {
                 let mut v = serde_json::to_value(s).expect("summary serialises");
                 let o = v.as_object_mut().expect("object");
@@ -844,7 +906,7 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             };
             let same = strip(&Summary::of(&res)) == strip(&Summary::of(&reference));
             println!(
-                "{:>8} {:>8} {:>10.3} {:>12.2} {:>12.3} {:>12} {:>12} {:>12}",
+                "{:>8} {:>8} {:>10.3} {:>12.2} {:>12.3} {:>12} {:>12} {:>12} {:>10.2}",
                 v,
                 r,
                 best,
@@ -852,7 +914,8 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 reference.wall_time_s,
                 ts.round_trips,
                 ts.steps_sent,
-                if same { "yes" } else { "NO" }
+                if same { "yes" } else { "NO" },
+                startup
             );
             if !same {
                 bail!("ros2 and direct summaries differ for {v} vehicles at {r} m");
@@ -901,6 +964,51 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The arithmetic floor of a run with `links` link evaluations: the time one thread
+/// takes for the link arithmetic alone (distance, the link's counter-based draws, the
+/// LOS state, path loss and linear gain, summed so that nothing is optimised away),
+/// measured on up to 20 M links spread over the scenario's area and scaled [s].
+fn link_floor_s(sc: &Scenario, links: f64) -> f64 {
+    let n = sc.nodes().max(2) as usize;
+    let r = sc.grid.radius_m;
+    // Node positions on a sunflower spiral filling the area (uniform density).
+    let (xs, ys): (Vec<f64>, Vec<f64>) = (0..n)
+        .map(|i| {
+            let (rho, phi) = (r * ((i as f64 + 0.5) / n as f64).sqrt(), i as f64 * 2.399_963);
+            (rho * phi.cos(), rho * phi.sin())
+        })
+        .unzip();
+    let frames = (links.clamp(1.0, 2e7) / (n - 1) as f64).ceil().max(1.0) as usize;
+    let key = v2x_emu::rng::link_key(sc.seed);
+    let prop = &sc.propagation;
+    let t0 = Instant::now();
+    let mut acc = 0.0f64;
+    for f in 0..frames {
+        let i = f % n;
+        let fk = v2x_emu::rng::frame_key(key, i as u32, (f / n) as u64);
+        let (xi, yi) = (xs[i], ys[i]);
+        for j in (0..n).filter(|&j| j != i) {
+            let (dx, dy) = (xs[j] - xi, ys[j] - yi);
+            let d = (dx * dx + dy * dy).sqrt();
+            let (los, g) = prop.draw_gain(d, false, &mut v2x_emu::rng::LinkRng::new(fk, j as u32));
+            acc += g + los as u8 as f64;
+        }
+    }
+    let sample = (frames * (n - 1)) as f64;
+    std::hint::black_box(acc);
+    t0.elapsed().as_secs_f64() * links / sample
+}
+
+/// Peak resident memory of this process so far [MB].
+fn peak_rss_mb() -> f64 {
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: getrusage writes the struct passed.
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) } != 0 {
+        return f64::NAN;
+    }
+    u.ru_maxrss as f64 / 1024.0
 }
 
 /// One run as three processes of this binary: `channel` and two `nodes`. Returns the

@@ -253,6 +253,44 @@ pub struct FrameCounts {
     pub payloads: u64,
 }
 
+/// The last fresh information of every (receiver, origin) pair: (reception instant,
+/// generation instant), the reception `NEVER` until the first. Dense (16 bytes per
+/// vehicle pair, direct indexing) up to [`LastInfo::DENSE_MAX_VEHICLES`] vehicles, sparse
+/// beyond (only the pairs that ever decoded, so that 10 000 vehicles do not need 1.6 GB).
+#[derive(Debug, Clone)]
+enum LastInfo {
+    Dense {
+        v: usize,
+        cells: Vec<(SimTime, SimTime)>,
+    },
+    /// Per origin, by receiver.
+    Sparse(Vec<crate::rng::IdHashMap<NodeId, (SimTime, SimTime)>>),
+}
+
+const NEVER: SimTime = SimTime(u64::MAX);
+
+impl LastInfo {
+    /// Largest vehicle count kept dense (2 048² × 16 B = 64 MiB).
+    const DENSE_MAX_VEHICLES: usize = 2048;
+
+    fn new(v: usize) -> LastInfo {
+        if v <= Self::DENSE_MAX_VEHICLES {
+            LastInfo::Dense { v, cells: vec![(NEVER, SimTime::ZERO); v * v] }
+        } else {
+            LastInfo::Sparse(vec![Default::default(); v])
+        }
+    }
+
+    #[inline]
+    fn get(&mut self, rx: usize, origin: NodeId) -> &mut (SimTime, SimTime) {
+        match self {
+            // Origin-major: the receivers of one frame are adjacent in memory.
+            LastInfo::Dense { v, cells } => &mut cells[origin as usize * *v + rx],
+            LastInfo::Sparse(maps) => maps[origin as usize].entry(rx as NodeId).or_insert((NEVER, SimTime::ZERO)),
+        }
+    }
+}
+
 /// The metrics of a run.
 #[derive(Debug, Clone)]
 pub struct Metrics {
@@ -281,7 +319,8 @@ pub struct Metrics {
     cw_n: u64,
     busy: Vec<BusyMeter>,
     cbr_window: SimDuration,
-    last_info: Vec<Option<(SimTime, SimTime)>>,
+    /// Per (receiver, origin): (last reception, its generation time) of fresh information.
+    last_info: LastInfo,
     /// Inter-packet gap between successive receptions of fresh information.
     pub ipg: Histogram,
     /// Peak age of information just before each update.
@@ -448,7 +487,7 @@ impl Metrics {
             cw_n: 0,
             busy: vec![BusyMeter { since: None, total_ns: 0, windows: Vec::new() }; n],
             cbr_window: sc.cbr_window,
-            last_info: vec![None; v * v],
+            last_info: LastInfo::new(v),
             ipg: Histogram::new(SimDuration::from_micros(100), SimDuration::from_secs_f64(60.0)),
             peak_aoi: Histogram::new(SimDuration::from_micros(100), SimDuration::from_secs_f64(60.0)),
             // Exactly the samples a complete run delivers (one per node per interval), so
@@ -527,8 +566,10 @@ impl Metrics {
             }
             if let Some(range) = self.awareness_m {
                 let (xs, ys) = positions[s as usize];
+                let range2 = range * range;
                 for (j, &(x, y)) in positions.iter().take(v).enumerate() {
-                    if j != s as usize && !self.down[j] && (x - xs).hypot(y - ys) <= range {
+                    let (dx, dy) = (x - xs, y - ys);
+                    if j != s as usize && !self.down[j] && dx * dx + dy * dy <= range2 {
                         pairs[j] |= IN_RANGE;
                     }
                 }
@@ -611,81 +652,113 @@ impl Metrics {
         }
     }
 
-    /// The outcome of frame `f` (from `tx`, started at `start`) at receiver `j`, at its end `t`.
+    /// The outcomes of frame `f` (from `tx`, started at `start`, ended at `t`) at every
+    /// receiver: `outcomes[j]` and `distances_m[j]` for node j; the transmitter itself
+    /// and the nodes with `skip[j]` (down) are not receivers. One call per frame, so
+    /// that what depends only on the frame (its beacon record, whether it counts for
+    /// PRR) is looked up once.
     #[allow(clippy::too_many_arguments)]
-    pub fn on_reception(
+    pub fn on_frame_end(
         &mut self,
         f: &Frame,
         tx: NodeId,
-        j: NodeId,
-        distance_m: f64,
+        distances_m: &[f64],
+        outcomes: &[RxOutcome],
+        skip: &[bool],
         start: SimTime,
         t: SimTime,
-        outcome: RxOutcome,
     ) {
-        self.receptions.add(outcome);
-        if let Some(c) = self.rx_by_node.get_mut(j as usize) {
-            c.add(outcome);
-        }
-        match outcome {
-            RxOutcome::Decoded => self.frames.decoded += 1,
-            RxOutcome::SinrCollision | RxOutcome::ReceiverBusy => self.frames.collisions += 1,
-            _ => {}
-        }
-        let decoded = outcome == RxOutcome::Decoded;
-        if f.kind == FrameKind::Payload && decoded {
-            if let Some(e) = self.external_of(tx) {
-                e.payload_receptions += 1;
-            }
-        }
         let v = self.vehicles;
-        if j >= v {
-            return;
-        }
-        if f.kind == FrameKind::Beacon && tx < v && start >= self.warmup {
-            let b = (distance_m / self.prr_bin_m) as usize;
-            if self.prr.len() <= b {
-                self.prr.resize(b + 1, [0, 0]);
+        let emulated = self.emulated;
+        let payload = f.kind == FrameKind::Payload;
+        let prr_counted = f.kind == FrameKind::Beacon && tx < v && start >= self.warmup;
+        let Metrics {
+            receptions,
+            rx_by_node,
+            frames,
+            external,
+            prr,
+            prr_bin_m,
+            beacons,
+            deadline,
+            last_info,
+            warmup,
+            ipg,
+            peak_aoi,
+            ..
+        } = self;
+        // The beacon whose pairs this frame may settle (none for payloads, or once closed).
+        let mut rec = if f.origin >= v || payload {
+            None
+        } else {
+            beacons[f.origin as usize].get_mut(f.msg_id).filter(|r| t <= r.gen + *deadline)
+        };
+        let mut payload_receptions = 0u64;
+        for (j, (&outcome, &distance_m)) in outcomes.iter().zip(distances_m).enumerate() {
+            if j == tx as usize || skip[j] {
+                continue;
             }
-            self.prr[b][0] += 1;
-            self.prr[b][1] += decoded as u64;
-        }
-        if f.origin == j || f.origin >= v || f.kind == FrameKind::Payload {
-            return;
-        }
-        let ju = j as usize;
-        if let Some(r) = self.beacons[f.origin as usize].get_mut(f.msg_id) {
-            if let Some(p) = r.pairs.get_mut(ju).filter(|_| t <= r.gen + self.deadline) {
-                let state = *p & !IN_RANGE;
-                if state != 0 && state != P_DELIVERED {
-                    let new = match outcome {
-                        RxOutcome::Decoded => P_DELIVERED,
-                        RxOutcome::BelowSnr => P_BELOW_SNR,
-                        RxOutcome::HalfDuplex => P_HALF_DUPLEX,
-                        RxOutcome::ReceiverBusy => P_RECEIVER_BUSY,
-                        RxOutcome::SinrCollision => P_SINR,
-                        RxOutcome::Own | RxOutcome::Locked => state,
-                    };
-                    *p = (*p & IN_RANGE) | new.max(state);
-                    if new == P_DELIVERED {
-                        r.delivered.push((j, t - r.gen));
+            receptions.add(outcome);
+            rx_by_node[j].add(outcome);
+            let decoded = outcome == RxOutcome::Decoded;
+            match outcome {
+                RxOutcome::Decoded => frames.decoded += 1,
+                RxOutcome::SinrCollision | RxOutcome::ReceiverBusy => frames.collisions += 1,
+                _ => {}
+            }
+            payload_receptions += (payload && decoded) as u64;
+            if j >= v as usize {
+                continue;
+            }
+            if prr_counted {
+                let b = (distance_m / *prr_bin_m) as usize;
+                if prr.len() <= b {
+                    prr.resize(b + 1, [0, 0]);
+                }
+                prr[b][0] += 1;
+                prr[b][1] += decoded as u64;
+            }
+            if f.origin as usize == j || f.origin >= v || payload {
+                continue;
+            }
+            if let Some(r) = rec.as_deref_mut() {
+                if let Some(p) = r.pairs.get_mut(j) {
+                    let state = *p & !IN_RANGE;
+                    if state != 0 && state != P_DELIVERED {
+                        let new = match outcome {
+                            RxOutcome::Decoded => P_DELIVERED,
+                            RxOutcome::BelowSnr => P_BELOW_SNR,
+                            RxOutcome::HalfDuplex => P_HALF_DUPLEX,
+                            RxOutcome::ReceiverBusy => P_RECEIVER_BUSY,
+                            RxOutcome::SinrCollision => P_SINR,
+                            RxOutcome::Own | RxOutcome::Locked => state,
+                        };
+                        *p = (*p & IN_RANGE) | new.max(state);
+                        if new == P_DELIVERED {
+                            r.delivered.push((j as NodeId, t - r.gen));
+                        }
                     }
                 }
             }
-        }
-        if !decoded {
-            return;
-        }
-        let idx = ju * v as usize + f.origin as usize;
-        let fresh = self.last_info[idx].is_none_or(|(_, g)| f.gen_time > g);
-        if fresh {
-            if let Some((rx_prev, g_prev)) = self.last_info[idx] {
-                if t >= self.warmup {
-                    self.ipg.add(t - rx_prev);
-                    self.peak_aoi.add(t - g_prev);
-                }
+            if !decoded {
+                continue;
             }
-            self.last_info[idx] = Some((t, f.gen_time));
+            // Fresh information from the origin at receiver j: inter-packet gap and peak AoI.
+            let last = last_info.get(j, f.origin);
+            if last.0 == NEVER {
+                *last = (t, f.gen_time);
+            } else if f.gen_time > last.1 {
+                if t >= *warmup {
+                    ipg.add(t - last.0);
+                    peak_aoi.add(t - last.1);
+                }
+                *last = (t, f.gen_time);
+            }
+        }
+        if payload_receptions > 0 {
+            if let Some(e) = tx.checked_sub(emulated).and_then(|i| external.get_mut(i as usize)) {
+                e.payload_receptions += payload_receptions;
+            }
         }
     }
 

@@ -11,6 +11,25 @@ use rand_distr::StandardNormal;
 struct StateParams {
     exponent: f64,
     sigma_db: f64,
+    /// Hoisted for the linear gain: −PL(d0)·ln10/10 + n·ln(d0), so that
+    /// ln gain = `ln_gain_d0` − n·ln(d) − σ·z·ln10/10.
+    ln_gain_d0: f64,
+    /// σ·ln10/10 [neper per standard deviation].
+    sigma_np: f64,
+}
+
+/// ln(10)/10: dB to neper of power.
+const DB_NP: f64 = std::f64::consts::LN_10 / 10.0;
+
+impl StateParams {
+    fn new(exponent: f64, sigma_db: f64, pl_d0_db: f64, d0_m: f64) -> StateParams {
+        StateParams {
+            exponent,
+            sigma_db,
+            ln_gain_d0: -pl_d0_db * DB_NP + exponent * d0_m.ln(),
+            sigma_np: sigma_db * DB_NP,
+        }
+    }
 }
 
 /// The propagation model of a scenario.
@@ -22,6 +41,8 @@ pub struct Propagation {
     nlos: StateParams,
     model: LosModel,
     a: f64,
+    /// ln(a), hoisted: below ln(a)/b the TR 37.885 curve is capped at 1.
+    ln_a: f64,
     b_per_m: f64,
     shadowing: Shadowing,
     decorrelation_m: f64,
@@ -60,10 +81,11 @@ impl Propagation {
         Propagation {
             pl_d0_db: c.pl_d0_db,
             d0_m: c.d0_m,
-            los: StateParams { exponent: c.los_exponent, sigma_db: c.los_sigma_db },
-            nlos: StateParams { exponent: c.nlos_exponent, sigma_db: c.nlos_sigma_db },
+            los: StateParams::new(c.los_exponent, c.los_sigma_db, c.pl_d0_db, c.d0_m),
+            nlos: StateParams::new(c.nlos_exponent, c.nlos_sigma_db, c.pl_d0_db, c.d0_m),
             model: c.los_model,
             a: c.tr37885_a,
+            ln_a: c.tr37885_a.ln(),
             b_per_m: c.tr37885_b_per_m,
             shadowing: c.shadowing,
             decorrelation_m: c.decorrelation_m,
@@ -95,7 +117,7 @@ impl Propagation {
     fn draw_los<R: Rng>(&self, distance_m: f64, same_street: bool, rng: &mut R) -> bool {
         match self.model {
             LosModel::Tr37885 => {
-                let p = if distance_m * self.b_per_m <= self.a.ln() { 1.0 } else { self.p_los(distance_m) };
+                let p = if distance_m * self.b_per_m <= self.ln_a { 1.0 } else { self.p_los(distance_m) };
                 let u: f64 = rng.random();
                 u < p
             }
@@ -140,14 +162,12 @@ impl Propagation {
     /// for the channel's hot path.
     #[inline]
     pub fn draw_gain<R: Rng>(&self, distance_m: f64, same_street: bool, rng: &mut R) -> (bool, f64) {
-        const L: f64 = std::f64::consts::LN_10 / 10.0;
         let los = self.draw_los(distance_m, same_street, rng);
         let s = if los { self.los } else { self.nlos };
-        let d = distance_m.max(self.d0_m);
-        let mut exponent = -self.pl_d0_db * L - s.exponent * (d / self.d0_m).ln();
+        let mut exponent = s.ln_gain_d0 - s.exponent * distance_m.max(self.d0_m).ln();
         if s.sigma_db > 0.0 {
             let z: f64 = rng.sample(StandardNormal);
-            exponent -= s.sigma_db * z * L;
+            exponent -= s.sigma_np * z;
         }
         (los, exponent.exp())
     }
@@ -169,7 +189,6 @@ impl Propagation {
         same_street: bool,
         rng: &mut R,
     ) -> (bool, f64) {
-        const L: f64 = std::f64::consts::LN_10 / 10.0;
         if mem.odo_m.is_nan() {
             let los = self.draw_los(distance_m, same_street, rng);
             let z: f64 = rng.sample(StandardNormal);
@@ -193,8 +212,7 @@ impl Propagation {
             }
         }
         let s = if mem.los { self.los } else { self.nlos };
-        let d = distance_m.max(self.d0_m);
-        let exponent = -self.pl_d0_db * L - s.exponent * (d / self.d0_m).ln() - s.sigma_db * mem.z as f64 * L;
+        let exponent = s.ln_gain_d0 - s.exponent * distance_m.max(self.d0_m).ln() - s.sigma_np * mem.z as f64;
         (mem.los, exponent.exp())
     }
 }

@@ -269,14 +269,21 @@ fn run(text: &str) -> Summary {
 #[test]
 fn drop_causes_add_up_to_the_lost_pairs() {
     for preset in ["paper-250m", "hidden-terminal-stress", "realistic-80211p", "baseline", "paper-1000m"] {
-        let mut c = Config::preset(preset).unwrap();
-        c.vehicles.count = 30;
-        c.duration_s = 6.0;
-        let s = Summary::of(&direct::run(Arc::new(Scenario::new(&c).unwrap()), |_| true));
-        assert_eq!(s.drop_causes.total(), s.pairs.lost, "{preset}: {:?} vs {:?}", s.drop_causes, s.pairs);
-        assert!(s.pairs.lost > 0, "{preset}: something was lost");
-        let blr = s.blr.unwrap();
-        assert!((blr - s.pairs.lost as f64 / s.pairs.intended as f64).abs() < 1e-15);
+        // The default channel loses very little at 30 vehicles: a few seeds, so that the
+        // causes are checked on runs that lost something.
+        let mut lost_any = false;
+        for seed in 1..=4 {
+            let mut c = Config::preset(preset).unwrap();
+            c.vehicles.count = 30;
+            c.duration_s = 6.0;
+            c.seed = seed;
+            let s = Summary::of(&direct::run(Arc::new(Scenario::new(&c).unwrap()), |_| true));
+            assert_eq!(s.drop_causes.total(), s.pairs.lost, "{preset}: {:?} vs {:?}", s.drop_causes, s.pairs);
+            lost_any |= s.pairs.lost > 0;
+            let blr = s.blr.unwrap();
+            assert!((blr - s.pairs.lost as f64 / s.pairs.intended as f64).abs() < 1e-15);
+        }
+        assert!(lost_any, "{preset}: something was lost in one of the seeds");
     }
 }
 

@@ -5,10 +5,10 @@ use super::{RunResult, Transport};
 use crate::channel::ChannelEngine;
 use crate::node::Node;
 use crate::protocol::{Downlink, ExternalInput, NodeId, NodeMachine, Ready, TxEndReaction, Uplink};
+use crate::queue::IndexedHeap;
 use crate::scenario::Scenario;
 use crate::time::SimTime;
-use std::cmp::Reverse;
-use std::collections::{BinaryHeap, VecDeque};
+use std::collections::VecDeque;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -20,7 +20,8 @@ pub struct DirectNetwork {
     pub nodes: Vec<Node>,
     wake: Vec<Option<SimTime>>,
     ready: Vec<Ready>,
-    heap: BinaryHeap<Reverse<(SimTime, NodeId)>>,
+    /// Pending wake-ups, one per node (none stale).
+    heap: IndexedHeap,
     touched: Vec<bool>,
     touched_list: Vec<NodeId>,
     scratch: Vec<Uplink>,
@@ -63,7 +64,7 @@ impl DirectNetwork {
                 };
                 n
             ],
-            heap: BinaryHeap::new(),
+            heap: IndexedHeap::new(n),
             touched: vec![false; n],
             touched_list: Vec::new(),
             scratch: Vec::new(),
@@ -124,20 +125,17 @@ impl DirectNetwork {
         let next = ready.next_any();
         if next != self.wake[id as usize] {
             self.wake[id as usize] = next;
-            if let Some(t) = next {
-                self.heap.push(Reverse((t, id)));
+            match next {
+                Some(t) => self.heap.set(id, t),
+                None => {
+                    self.heap.remove(id);
+                }
             }
         }
     }
 
     fn next_node_time(&mut self) -> Option<SimTime> {
-        while let Some(&Reverse((t, id))) = self.heap.peek() {
-            if self.wake[id as usize] == Some(t) {
-                return Some(t);
-            }
-            self.heap.pop();
-        }
-        None
+        self.heap.peek().map(|(t, _)| t)
     }
 
     /// The next instant at which anything happens.
@@ -171,15 +169,13 @@ impl DirectNetwork {
             self.nodes[*id as usize].handle_downlink(d);
             self.touch(*id);
         }
-        while let Some(&Reverse((nt, id))) = self.heap.peek() {
+        while let Some((nt, id)) = self.heap.peek() {
             if nt > t {
                 break;
             }
             self.heap.pop();
-            if self.wake[id as usize] == Some(nt) {
-                self.touch(id);
-                answer |= self.ready[id as usize].next_event == Some(nt);
-            }
+            self.touch(id);
+            answer |= self.ready[id as usize].next_event == Some(nt);
         }
         self.answer_steps += answer as u64;
         let mut list = std::mem::take(&mut self.touched_list);

@@ -79,6 +79,7 @@ impl NodeHost {
         chan: ChannelWriters,
         faults: Faults,
     ) -> Result<NodeHost, Ros2Error> {
+        super::ensure_fd_limit(ids.len() as u64)?;
         let (shutdown_tx, shutdown_rx) = tokio::sync::watch::channel(false);
         let (ended_tx, ended_rx) = tokio::sync::mpsc::unbounded_channel();
         let listeners: Listeners = Arc::default();

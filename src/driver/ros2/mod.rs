@@ -217,6 +217,18 @@ pub enum Ros2Error {
         /// The channel's reason.
         reason: String,
     },
+    /// The process may not open enough file descriptors for the nodes it hosts.
+    #[error("{hosted} ROS 2 nodes in this process need about {needed} file descriptors ({FDS_BASE} + {FDS_PER_NODE} per node, measured), but the open-files limit is {soft} (hard limit {hard}) even after raising it: raise the hard limit (ulimit -Hn, LimitNOFILE=, docker --ulimit nofile=) or host fewer nodes per process (`v2x-emu nodes --ids`)")]
+    FdLimit {
+        /// Nodes hosted.
+        hosted: u64,
+        /// Descriptors needed.
+        needed: u64,
+        /// Soft limit after raising.
+        soft: u64,
+        /// Hard limit.
+        hard: u64,
+    },
     /// External vehicles in an unpaced run.
     #[error("external vehicles ({vehicles}) need a paced run (--pace realtime or a factor such as 0.5): at --pace max simulated time would race ahead of the stacks, which publish their poses on the wall clock")]
     Unpaced {
@@ -334,6 +346,7 @@ pub fn run(
     progress: impl FnMut(SimTime) + Send,
 ) -> Result<(RunResult, TransportStats), Failure> {
     check_paced(&sc, opts.pace)?;
+    ensure_fd_limit(sc.nodes() as u64)?;
     runtime()?.block_on(async {
         let ctx = surface::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
@@ -360,6 +373,45 @@ pub fn run(
         }
         result
     })
+}
+
+/// File descriptors a process holds before any node (the DDS participant, its sockets
+/// and the runtime), measured: 407 with 24 nodes, 1 247 with 84.
+pub const FDS_BASE: u64 = 72;
+/// File descriptors per hosted ROS 2 node with its endpoints and the channel's
+/// endpoints for it, measured (RustDDS opens a socket pair per reader and writer).
+pub const FDS_PER_NODE: u64 = 14;
+
+/// Raise the soft open-files limit to the hard limit (and the hard limit too where the
+/// process is allowed to), and fail early, naming both
+/// limits, if that is still below what `hosted` nodes need.
+pub fn ensure_fd_limit(hosted: u64) -> Result<(), Ros2Error> {
+    let needed = FDS_BASE + FDS_PER_NODE * hosted;
+    let mut lim = libc::rlimit { rlim_cur: 0, rlim_max: 0 };
+    // SAFETY: getrlimit/setrlimit only read or write the struct passed.
+    if unsafe { libc::getrlimit(libc::RLIMIT_NOFILE, &mut lim) } != 0 {
+        return Ok(()); // Nothing known: let the OS say it when it happens.
+    }
+    if lim.rlim_max < needed {
+        // A privileged process (CAP_SYS_RESOURCE) may raise the hard limit too.
+        let want = needed.saturating_mul(2) as libc::rlim_t;
+        let raised = libc::rlimit { rlim_cur: want, rlim_max: want };
+        // SAFETY: as above.
+        if unsafe { libc::setrlimit(libc::RLIMIT_NOFILE, &raised) } == 0 {
+            lim = raised;
+        }
+    }
+    if lim.rlim_cur < lim.rlim_max {
+        let raised = libc::rlimit { rlim_cur: lim.rlim_max, rlim_max: lim.rlim_max };
+        // SAFETY: as above.
+        if unsafe { libc::setrlimit(libc::RLIMIT_NOFILE, &raised) } == 0 {
+            lim.rlim_cur = lim.rlim_max;
+        }
+    }
+    if lim.rlim_cur < needed {
+        return Err(Ros2Error::FdLimit { hosted, needed, soft: lim.rlim_cur, hard: lim.rlim_max });
+    }
+    Ok(())
 }
 
 /// External vehicles need a paced run.
