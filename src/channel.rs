@@ -133,7 +133,7 @@ struct OnAir {
 }
 
 /// With parallel link evaluation on ([`set_link_threads`]), frames of scenarios with at
-/// least this many nodes have their links evaluated in chunks of [`LINK_CHUNK`] on the
+/// least this many nodes have their links evaluated in one piece per thread on the
 /// rayon pool of the caller; smaller ones in the calling thread. The results do not
 /// depend on it: every link draws from its own counter-based stream.
 pub const PARALLEL_MIN_NODES: usize = 384;
@@ -147,8 +147,8 @@ static LINK_THREADS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicU
 pub fn set_link_threads(threads: usize) {
     LINK_THREADS.store(threads.max(1), std::sync::atomic::Ordering::Relaxed);
 }
-/// Links per parallel work item.
-const LINK_CHUNK: usize = 256;
+/// Fewest links per parallel work item (each thread gets one piece of a frame).
+const LINK_CHUNK_MIN: usize = 64;
 
 /// The summed received powers are maintained by adding each frame's powers when it
 /// starts and subtracting them when it ends; every this many frame ends they are
@@ -630,13 +630,15 @@ impl ChannelEngine {
             };
             if self.parallel_from.is_some_and(|m| n >= m) && rayon::current_num_threads() > 1 {
                 use rayon::prelude::*;
+                // One piece per thread: the fewer hand-offs per frame, the better.
+                let size = n.div_ceil(rayon::current_num_threads()).max(LINK_CHUNK_MIN);
                 links
                     .mw
-                    .par_chunks_mut(LINK_CHUNK)
-                    .zip(links.los.par_chunks_mut(LINK_CHUNK))
-                    .zip(links.distance_m.par_chunks(LINK_CHUNK))
+                    .par_chunks_mut(size)
+                    .zip(links.los.par_chunks_mut(size))
+                    .zip(links.distance_m.par_chunks(size))
                     .enumerate()
-                    .for_each(|(c, ((mw, los), dist))| chunk(c * LINK_CHUNK, mw, los, dist));
+                    .for_each(|(c, ((mw, los), dist))| chunk(c * size, mw, los, dist));
             } else {
                 chunk(0, &mut links.mw, &mut links.los, &links.distance_m);
             }

@@ -221,6 +221,12 @@ struct Ros2Args {
     /// spoofing DDS peer would) at its first step from then on.
     #[arg(long, hide = true)]
     fault_forge: Option<String>,
+    /// ros2: run the channel, the nodes and the DDS threads on one CPU: `auto` (the
+    /// default) pins `run` (the whole network in one process) to the CPU it starts on
+    /// and leaves `channel` unpinned; `off`; or a CPU number. One CPU is faster than
+    /// two for the DDS round trips (README, "Scale").
+    #[arg(long, default_value = "auto")]
+    pin_cpu: String,
 }
 
 #[derive(Args)]
@@ -466,6 +472,10 @@ impl Ros2Args {
             }
         };
         o.drop_every = self.fault_drop_every;
+        o.pin_cpu = match self.pin_cpu.as_str() {
+            "auto" | "off" => None,
+            n => Some(n.parse::<usize>().ok().with_context(|| format!("--pin-cpu {n:?}: auto, off or a CPU number"))?),
+        };
         o.forge = match &self.fault_forge {
             None => None,
             Some(spec) => {
@@ -598,11 +608,14 @@ fn cmd_run(a: RunArgs) -> Result<()> {
         bail!("--link-threads {}: allowed range is [1, 256]", a.link_threads);
     }
     if a.link_threads > 1 {
-        rayon::ThreadPoolBuilder::new()
+        // The run itself on a worker of the pool: a frame's pieces are then shared by
+        // work stealing, without waking the main thread for every frame.
+        let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(a.link_threads)
-            .build_global()
+            .build()
             .context("--link-threads: building the thread pool")?;
         v2x_emu::channel::set_link_threads(a.link_threads);
+        return pool.install(move || cmd_run(RunArgs { link_threads: 1, ..a }));
     }
     if let Some(dir) = &a.replay {
         return cmd_replay(dir, &a);
@@ -649,7 +662,10 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             (r, None, None)
         }
         TransportArg::Ros2 => {
-            let opts = a.ros2.options(&sc)?;
+            let mut opts = a.ros2.options(&sc)?;
+            if a.ros2.pin_cpu == "auto" {
+                opts.pin_cpu = ros2::current_cpu();
+            }
             announce_externals(&sc, a.quiet);
             ros2_outcome(ros2::run(sc, opts, stop.clone(), show))?
         }
@@ -797,8 +813,20 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             a.duration, a.repeat
         );
         println!(
-            "{:>8} {:>8} {:>10} {:>10} {:>10} {:>12} {:>10} {:>8} {:>10} {:>10}",
-            "vehicles", "radius_m", "sim_s", "wall_s", "RTF", "frames", "links/s", "floor_s", "x_floor", "rss_mb"
+            "{:>8} {:>8} {:>6} {:>9} {:>9} {:>8} {:>10} {:>8} {:>8} {:>7} {:>9} {:>9} {:>9}",
+            "vehicles",
+            "radius_m",
+            "sim_s",
+            "wall_s",
+            "RTF",
+            "frames",
+            "links/s",
+            "floor_s",
+            "x_floor",
+            "rss_mb",
+            "answers",
+            "la_bound",
+            "la_busy"
         );
         let mut cases = vec![(20u32, 250.0, a.duration), (80, 250.0, a.duration), (80, 1000.0, a.duration)];
         cases.extend([(200, 500.0, a.duration), (500, 500.0, a.duration), (1000, 1000.0, a.duration)]);
@@ -814,17 +842,19 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             }
             let mut best = f64::INFINITY;
             let mut frames = 0;
+            let mut rounds = (0, 0, 0);
             for _ in 0..a.repeat.max(1) {
                 let t0 = Instant::now();
                 let mut net = direct::DirectNetwork::new(sc.clone());
                 net.run_until_end(|_| true);
                 best = best.min(t0.elapsed().as_secs_f64());
                 frames = net.channel.metrics.frames.transmitted;
+                rounds = (net.answer_steps, net.lookahead_groups, net.lookahead_slot_groups);
             }
             let links = frames as f64 * (sc.nodes() as f64 - 1.0);
             let floor = link_floor_s(&sc, links);
             println!(
-                "{:>8} {:>8} {:>10} {:>10.3} {:>10.2} {:>12} {:>10.3e} {:>8.3} {:>10.2} {:>10.0}",
+                "{:>8} {:>8} {:>6} {:>9.3} {:>9.2} {:>8} {:>10.3e} {:>8.3} {:>8.2} {:>7.0} {:>9} {:>9} {:>9}",
                 v,
                 r,
                 dur,
@@ -834,15 +864,19 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 links / best,
                 floor,
                 best / floor,
-                peak_rss_mb()
+                peak_rss_mb(),
+                rounds.0,
+                rounds.1,
+                rounds.2
             );
         }
         println!("floor_s: the link arithmetic alone for the same links (distance, the link's draws, path loss and gain) in one thread; x_floor = wall_s / floor_s; rss_mb: the bench process's peak so far");
+        println!("answers: instants at which a node must answer (ros2 round trips); la_bound: round trips with a lookahead up to the next channel event (an upper bound of what lookahead saves); la_busy: with the window of this model (to the next channel event, or one slot after the step of a node whose medium is idle)");
     }
     if a.transport != BenchTransport::Direct {
         let (domain_id, discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;
         println!(
-            "ros2 transport (one DDS participant, a ROS 2 node per vehicle and RSU), pace max, {} s simulated, best of {}",
+            "ros2 transport (one DDS participant, a ROS 2 node per vehicle and RSU, pinned to one CPU), pace max, {} s simulated, best of {}",
             a.duration, a.repeat
         );
         println!(
@@ -875,6 +909,7 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 );
                 opts.node_timeout = std::time::Duration::from_secs(30);
                 opts.start_timeout = std::time::Duration::from_secs(120);
+                opts.pin_cpu = ros2::current_cpu();
                 let t0 = Instant::now();
                 // Start-up: from the call to the first step (the first progress report).
                 let first = std::sync::Mutex::new(None::<f64>);

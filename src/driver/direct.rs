@@ -30,6 +30,20 @@ pub struct DirectNetwork {
     /// Instants at which some node had to answer (a timer, a `TxEnded`, or a
     /// reception at a reactive node): the round trips a networked transport needs.
     pub answer_steps: u64,
+    /// What a lookahead in the conservative protocol could save at most: the answer
+    /// instants grouped while no channel event happens after the group's first instant
+    /// (each group would be one round trip). An upper bound: it ignores that a node
+    /// stepped in a group may put a frame on air within the window.
+    pub lookahead_groups: u64,
+    /// The same grouping with the exact window of this model: a node stepped at t whose
+    /// medium is idle may have a frame on air from the first slot boundary after t (its
+    /// backoff may be 0 slots), so it ends the group's window one slot after t at the
+    /// latest; a node whose medium is busy cannot transmit before the next channel
+    /// event, which ends every group anyway.
+    pub lookahead_slot_groups: u64,
+    group_open: Option<SimTime>,
+    /// The window end of the exact grouping, while a group is open.
+    slot_group_end: Option<SimTime>,
     /// Every downlink of the run in order, when enabled with [`DirectNetwork::trace`]
     /// (for tests and analysis of small scenarios: it grows with frames × receivers).
     pub log: Option<Vec<(NodeId, Downlink)>>,
@@ -70,6 +84,10 @@ impl DirectNetwork {
             scratch: Vec::new(),
             steps: 0,
             answer_steps: 0,
+            lookahead_groups: 0,
+            lookahead_slot_groups: 0,
+            group_open: None,
+            slot_group_end: None,
             log: None,
             inputs: vec![VecDeque::new(); n],
         };
@@ -155,16 +173,20 @@ impl DirectNetwork {
         }
         // Would a networked transport need an answer at this instant? (From each node's
         // answer at its last step, as a networked channel knows it.)
-        let mut answer = downs.iter().any(|(id, d)| {
+        let mut idle_answer = false;
+        let mut answer = false;
+        for (id, d) in &downs {
             let r = &self.ready[*id as usize];
-            match d {
+            let a = match d {
                 Downlink::TxEnded { .. } => {
                     matches!(r.on_tx_end, TxEndReaction::Step | TxEndReaction::StepIfDeliveries)
                 }
                 Downlink::Rx(rx) => r.reactive.reacts_to(rx.frame.kind),
                 Downlink::TxStarted { .. } => false,
-            }
-        });
+            };
+            answer |= a;
+            idle_answer |= a && !self.channel.is_busy(*id);
+        }
         for (id, d) in &downs {
             self.nodes[*id as usize].handle_downlink(d);
             self.touch(*id);
@@ -175,9 +197,29 @@ impl DirectNetwork {
             }
             self.heap.pop();
             self.touch(id);
-            answer |= self.ready[id as usize].next_event == Some(nt);
+            let a = self.ready[id as usize].next_event == Some(nt);
+            answer |= a;
+            idle_answer |= a && !self.channel.is_busy(id);
         }
         self.answer_steps += answer as u64;
+        if !downs.is_empty() {
+            self.group_open = None;
+            self.slot_group_end = None;
+        }
+        if answer {
+            if self.group_open.is_none() {
+                self.lookahead_groups += 1;
+                self.group_open = Some(t);
+            }
+            if self.slot_group_end.is_none_or(|end| t >= end) {
+                self.lookahead_slot_groups += 1;
+                self.slot_group_end = Some(SimTime(u64::MAX));
+            }
+            if idle_answer {
+                let end = t + self.channel.scenario().slot;
+                self.slot_group_end = self.slot_group_end.map(|e| e.min(end));
+            }
+        }
         let mut list = std::mem::take(&mut self.touched_list);
         list.sort_unstable();
         for &id in &list {

@@ -109,6 +109,56 @@ pub struct Ros2Options {
     /// also gets a forged step (the next seq, from the channel's own writer, as a
     /// spoofing peer would send it); the run must end tainted or failed.
     pub forge: Option<(NodeId, SimTime)>,
+    /// Run the channel, the nodes and the DDS threads on this one CPU (the process's
+    /// threads started by the run inherit it; the caller's mask is restored after).
+    /// Measured: every DDS round trip hands a message between threads 4 times, and
+    /// wake-ups across CPUs cost more than sharing one (README, "Scale").
+    pub pin_cpu: Option<usize>,
+}
+
+/// A thread's CPU affinity, restored when dropped.
+struct Pinned(Option<libc::cpu_set_t>);
+
+impl Pinned {
+    /// Pin the calling thread (and the threads it starts from now on) to `cpu`.
+    fn to(cpu: Option<usize>) -> Result<Pinned, Ros2Error> {
+        let Some(cpu) = cpu else { return Ok(Pinned(None)) };
+        // SAFETY: cpu_set_t is plain data; sched_{get,set}affinity read or write the
+        // set passed, of the size passed, for the calling thread (pid 0).
+        unsafe {
+            let mut old: libc::cpu_set_t = std::mem::zeroed();
+            if libc::sched_getaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &mut old) != 0 {
+                return Err(Ros2Error::Setup(format!("pin to CPU {cpu}: {}", std::io::Error::last_os_error())));
+            }
+            if cpu >= libc::CPU_SETSIZE as usize || !libc::CPU_ISSET(cpu, &old) {
+                return Err(Ros2Error::Setup(format!("pin to CPU {cpu}: not a CPU this process may use")));
+            }
+            let mut one: libc::cpu_set_t = std::mem::zeroed();
+            libc::CPU_SET(cpu, &mut one);
+            if libc::sched_setaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), &one) != 0 {
+                return Err(Ros2Error::Setup(format!("pin to CPU {cpu}: {}", std::io::Error::last_os_error())));
+            }
+            Ok(Pinned(Some(old)))
+        }
+    }
+}
+
+impl Drop for Pinned {
+    fn drop(&mut self) {
+        if let Some(old) = &self.0 {
+            // SAFETY: as above.
+            unsafe {
+                libc::sched_setaffinity(0, std::mem::size_of::<libc::cpu_set_t>(), old);
+            }
+        }
+    }
+}
+
+/// The CPU the calling thread runs on now (for `pin_cpu`).
+pub fn current_cpu() -> Option<usize> {
+    // SAFETY: no arguments; returns -1 on failure.
+    let c = unsafe { libc::sched_getcpu() };
+    (c >= 0).then_some(c as usize)
 }
 
 impl Ros2Options {
@@ -126,6 +176,7 @@ impl Ros2Options {
             stall: None,
             drop_every: None,
             forge: None,
+            pin_cpu: None,
         }
     }
 }
@@ -347,6 +398,7 @@ pub fn run(
 ) -> Result<(RunResult, TransportStats), Failure> {
     check_paced(&sc, opts.pace)?;
     ensure_fd_limit(sc.nodes() as u64)?;
+    let _pinned = Pinned::to(opts.pin_cpu)?;
     runtime()?.block_on(async {
         let ctx = surface::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
@@ -431,6 +483,7 @@ pub fn run_channel(
     progress: impl FnMut(SimTime) + Send,
 ) -> Result<(RunResult, TransportStats), Failure> {
     check_paced(&sc, opts.pace)?;
+    let _pinned = Pinned::to(opts.pin_cpu)?;
     runtime()?.block_on(async {
         let ctx = surface::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
