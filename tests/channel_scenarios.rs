@@ -473,3 +473,29 @@ fn unknown_node_and_out_of_range_fields_are_refused() {
     assert_eq!(ch.stats.rejected_uplinks, 4);
     assert_eq!(ch.next_event_time(), None, "nothing was scheduled");
 }
+
+#[test]
+fn a_cancelled_countdown_never_fires_after_a_new_request() {
+    // C counts down 47 slots, freezes under A's frame, then (while the medium is busy)
+    // cancels and submits a new request of 46 slots. The first countdown's expiry must
+    // not fire the new request: the first engine reused the countdown's version after a
+    // cancel, and C went on air at the stale instant, in the middle of its countdown.
+    let sc = scenario(&[(-20.0, 0.0), (0.0, 0.0), (20.0, 0.0)], "always-los");
+    let mut h = Harness::new(sc.clone());
+    let a = h.submit_at(t_us(1000), 0, 2);
+    let c_old = h.submit_at(t_us(1000), 2, 47);
+    let mid = t_us(1300);
+    h.run_until(mid);
+    let downs = h.ch.advance(mid);
+    h.log.extend(downs);
+    assert!(h.ch.is_busy(2), "A is on air at C");
+    h.ch.handle_uplink(2, Uplink::CancelTx { req_id: c_old }).unwrap();
+    let c_new = h.submit_at(mid, 2, 46);
+    h.run_all();
+    let ta = h.started(a).unwrap();
+    assert_eq!(h.started(c_old), None, "the cancelled request never goes on air");
+    let slot = sc.slot;
+    let expect = ta + sc.phy.airtime + sc.aifs + SimDuration(46 * slot.as_nanos());
+    assert_eq!(h.started(c_new), Some(expect), "the new request counts its own 46 slots after A's frame");
+    assert_eq!(h.ch.queued_events(), 0, "nothing left in the queues");
+}
