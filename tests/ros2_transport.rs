@@ -205,3 +205,38 @@ fn independent_dds_reader_decodes_our_topics_and_attacks_change_nothing() {
     assert!(out.status.success(), "interop peer failed:\n{text}\n{}", String::from_utf8_lossy(&out.stderr));
     assert!(text.contains(" 0 failed"), "{text}");
 }
+
+#[test]
+fn the_lookahead_steps_ahead_and_changes_nothing() {
+    // 200 vehicles at 500 m keep many media busy: the channel steps later timers in the
+    // round trip of an earlier instant, and holds instants when a node must answer first.
+    // Every output stays the direct transport's.
+    let args = ["--vehicles", "200", "--radius", "500", "--duration", "5", "--seed", "4"];
+    assert_identical(&args, 140);
+    let d = tempfile::tempdir().unwrap();
+    let out = run("ros2", d.path(), &args, 140);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.path().join("transport.json")).unwrap()).unwrap();
+    let ahead = t["steps_ahead"].as_u64().unwrap();
+    assert!(ahead > 500, "steps sent ahead: {t}");
+    assert!(t["round_trips"].as_u64().unwrap() < t["steps_sent"].as_u64().unwrap() - ahead / 2, "{t}");
+}
+
+#[test]
+fn too_low_a_descriptor_limit_fails_at_once_naming_it() {
+    // 84 nodes need about 1 248 descriptors; with a hard limit of 300 the run must stop
+    // before creating anything, naming both figures (not `Too many open files` later).
+    let mut c = dds("bash");
+    domain(&mut c, 141);
+    c.arg("-c")
+        .arg(format!("ulimit -n 300 && exec {} run --transport ros2 --quiet --duration 2 --out \"$0\"", bin()))
+        .arg(tempfile::tempdir().unwrap().path().join("o"));
+    let t0 = Instant::now();
+    let out = c.output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("84 ROS 2 nodes in this process need about 1248 file descriptors"), "{err}");
+    assert!(err.contains("the open-files limit is 300 (hard limit 300)"), "{err}");
+    assert!(t0.elapsed() < Duration::from_secs(20), "failed early");
+}

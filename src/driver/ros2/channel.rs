@@ -325,6 +325,10 @@ impl ChannelSide {
         let mut forge = opts.forge;
         let mut stepped: Vec<NodeId> = Vec::new();
         let mut is_stepped = vec![false; n as usize];
+        // Lookahead (pace max, no external vehicles): instants stepped ahead in an earlier
+        // round trip whose answers still wait to be applied, in time order.
+        let lookahead = opts.pace == Pace::Max && sc.vehicles == sc.emulated;
+        let mut held: std::collections::VecDeque<(SimTime, Vec<NodeId>)> = Default::default();
         while result.is_ok() {
             let tn = loop {
                 match heap.peek() {
@@ -339,12 +343,10 @@ impl ChannelSide {
                     None => break None,
                 }
             };
-            let t = match (engine.next_event_time(), tn) {
-                (Some(a), Some(b)) => a.min(b),
-                (a, b) => match a.or(b) {
-                    Some(t) => t,
-                    None => break,
-                },
+            let th = held.front().map(|h| h.0);
+            let t = match [engine.next_event_time(), tn, th].into_iter().flatten().min() {
+                Some(t) => t,
+                None => break,
             };
             if t >= end {
                 break;
@@ -491,8 +493,67 @@ impl ChannelSide {
                 }
             }
             stepped.sort_unstable();
+            // Answers held for this instant: applied now with the new steps' answers.
+            let held_now: Vec<NodeId> =
+                if th == Some(t) { held.pop_front().map(|h| h.1).unwrap_or_default() } else { vec![] };
+            // Lookahead: step later instants in this round trip while no channel event
+            // can fall between them. A node whose medium is busy cannot go on air before
+            // the next channel event (its countdown is frozen until then), so while every
+            // node stepped so far is busy, the timers due before that event are stepped
+            // too; the first instant with an idle node is the last (it may go on air from
+            // the next slot boundary on). A node already in the round ends it.
+            let mut ahead: Vec<(SimTime, Vec<NodeId>)> = Vec::new();
+            if lookahead && held.is_empty() && held_now.is_empty() && !stepped.is_empty() {
+                let horizon = engine.next_event_time().unwrap_or(SimTime::MAX).min(end);
+                let mut open = stepped.iter().all(|&id| engine.is_busy(id));
+                while open {
+                    let Some(&Reverse((t2, _))) = heap.peek() else { break };
+                    if t2 >= horizon {
+                        break;
+                    }
+                    let mut due: Vec<NodeId> = Vec::new();
+                    let mut popped: Vec<NodeId> = Vec::new();
+                    while let Some(&Reverse((nt, id))) = heap.peek() {
+                        if nt != t2 {
+                            break;
+                        }
+                        heap.pop();
+                        let s = &self.slots[id as usize];
+                        if s.down || !(s.next_event == Some(nt) || s.ack_wake.is_some_and(|(w, _)| w == nt)) {
+                            continue; // stale
+                        }
+                        popped.push(id);
+                        if !due.contains(&id) {
+                            due.push(id);
+                        }
+                    }
+                    if due.is_empty() {
+                        continue;
+                    }
+                    if due.iter().any(|&id| is_stepped[id as usize]) {
+                        // A node of this round is due again: it must answer first.
+                        for id in popped {
+                            heap.push(Reverse((t2, id)));
+                        }
+                        break;
+                    }
+                    due.sort_unstable();
+                    open = due.iter().all(|&id| engine.is_busy(id));
+                    for &id in &due {
+                        is_stepped[id as usize] = true;
+                    }
+                    stats.steps_timer += due.len() as u64;
+                    stats.steps_ahead += due.len() as u64;
+                    ahead.push((t2, due));
+                }
+            }
             rx_listeners.refresh(ctx);
-            for &id in &stepped {
+            let round: Vec<(SimTime, NodeId)> = stepped
+                .iter()
+                .map(|&id| (t, id))
+                .chain(ahead.iter().flat_map(|(t2, ids)| ids.iter().map(move |&id| (*t2, id))))
+                .collect();
+            for &(t, id) in &round {
                 let msg = self.downlink(id, kind::STEP, t);
                 rx_listeners.show(id as usize, &mut self.slots[id as usize], &msg.rx, &self.rx_pubs).await;
                 let forged = match forge {
@@ -508,11 +569,14 @@ impl ChannelSide {
                     let _ = self.down_pubs[id as usize].publish(f);
                 }
             }
-            stats.steps_sent += stepped.len() as u64;
-            stats.round_trips += !stepped.is_empty() as u64;
+            stats.steps_sent += round.len() as u64;
+            stats.round_trips += !round.is_empty() as u64;
+            // Every node of the round trip, sorted (the instant's own first).
+            let mut sent: Vec<NodeId> = round.iter().map(|&(_, id)| id).collect();
+            sent.sort_unstable();
             let until = Instant::now() + opts.node_timeout;
             loop {
-                let gone = self.collect(&mut up_stream, &stepped, until, &beats, &mut stats).await;
+                let gone = self.collect(&mut up_stream, &sent, until, &beats, &mut stats).await;
                 match gone {
                     Some(gone) => {
                         if let Err(e) = self.on_loss(&mut engine, &gone, t, &mut lost) {
@@ -521,6 +585,10 @@ impl ChannelSide {
                             break;
                         }
                         stepped.retain(|&id| !self.slots[id as usize].down);
+                        sent.retain(|&id| !self.slots[id as usize].down);
+                        for (_, ids) in ahead.iter_mut() {
+                            ids.retain(|&id| !self.slots[id as usize].down);
+                        }
                     }
                     None => break,
                 }
@@ -538,7 +606,7 @@ impl ChannelSide {
                 reached = t;
                 break;
             }
-            if let Some(&id) = stepped.iter().find(|&&id| self.slots[id as usize].answer.is_none()) {
+            if let Some(&id) = sent.iter().find(|&&id| self.slots[id as usize].answer.is_none()) {
                 result = Err(Ros2Error::NodeTimeout {
                     node: self.slots[id as usize].name.clone(),
                     seq: self.slots[id as usize].seq,
@@ -549,12 +617,52 @@ impl ChannelSide {
                 reached = t;
                 break;
             }
-            self.apply_answers(&mut engine, &stepped, &mut heap, &mut stats);
-            for &id in &stepped {
+            let mut now_ids = stepped.clone();
+            now_ids.extend(&held_now);
+            now_ids.sort_unstable();
+            self.apply_answers(&mut engine, &now_ids, &mut heap, &mut stats);
+            for &id in &now_ids {
                 is_stepped[id as usize] = false;
             }
             stepped.clear();
             reached = t;
+            // The instants stepped ahead, in time order. If a node answered with an event
+            // before the next of them, that instant and the rest are held: the main loop
+            // steps that node first, then applies them.
+            let mut rest = ahead.into_iter();
+            for (t2, ids) in rest.by_ref() {
+                let next_timer = heap
+                    .iter()
+                    .filter(|Reverse((nt, id))| {
+                        let s = &self.slots[*id as usize];
+                        !s.down
+                            && !is_stepped[*id as usize]
+                            && (s.next_event == Some(*nt) || s.ack_wake.is_some_and(|(w, _)| w == *nt))
+                    })
+                    .map(|Reverse((nt, _))| *nt)
+                    .min();
+                if next_timer.is_some_and(|nt| nt <= t2) {
+                    held.push_back((t2, ids));
+                    stats.held_instants += 1;
+                    break;
+                }
+                if engine.next_event_time().is_some_and(|e| e <= t2) || !engine.advance(t2).is_empty() {
+                    result = Err(Ros2Error::Setup(format!(
+                        "internal: a channel event fell inside the lookahead window at t = {t2}; please report this"
+                    )));
+                    partial = true;
+                    break;
+                }
+                self.apply_answers(&mut engine, &ids, &mut heap, &mut stats);
+                for &id in &ids {
+                    is_stepped[id as usize] = false;
+                }
+                reached = t2;
+            }
+            held.extend(rest);
+            if result.is_err() {
+                break;
+            }
             // Frames decoded by nodes that were not stepped: shown to listeners promptly.
             for id in 0..self.slots.len() {
                 if rx_listeners.listening[id] && !self.slots[id].rx.is_empty() {

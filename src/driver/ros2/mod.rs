@@ -336,6 +336,11 @@ pub struct TransportStats {
     pub steps_tx_end: u64,
     /// Steps sent because a reactive node decoded a frame.
     pub steps_rx: u64,
+    /// Steps sent ahead, in the round trip of an earlier instant (lookahead).
+    pub steps_ahead: u64,
+    /// Instants whose answers were held because a node stepped before them in the same
+    /// round trip had to be stepped again first.
+    pub held_instants: u64,
     /// Uplink answers accepted.
     pub answers: u64,
     /// Uplinks from a writer that is not the claimed node's own (dropped).
