@@ -629,19 +629,16 @@ impl ChannelSide {
             // The instants stepped ahead, in time order. If a node answered with an event
             // before the next of them, that instant and the rest are held: the main loop
             // steps that node first, then applies them.
+            // Only the nodes applied so far can have a new event before t2: every other
+            // live timer before the window's end was taken into the round.
+            let mut applied = now_ids;
             let mut rest = ahead.into_iter();
             for (t2, ids) in rest.by_ref() {
-                let next_timer = heap
-                    .iter()
-                    .filter(|Reverse((nt, id))| {
-                        let s = &self.slots[*id as usize];
-                        !s.down
-                            && !is_stepped[*id as usize]
-                            && (s.next_event == Some(*nt) || s.ack_wake.is_some_and(|(w, _)| w == *nt))
-                    })
-                    .map(|Reverse((nt, _))| *nt)
-                    .min();
-                if next_timer.is_some_and(|nt| nt <= t2) {
+                let due_first = applied.iter().any(|&id| {
+                    let s = &self.slots[id as usize];
+                    !s.down && s.next_event.is_some_and(|nt| nt <= t2)
+                });
+                if due_first {
                     held.push_back((t2, ids));
                     stats.held_instants += 1;
                     break;
@@ -657,6 +654,7 @@ impl ChannelSide {
                 for &id in &ids {
                     is_stepped[id as usize] = false;
                 }
+                applied.extend(ids);
                 reached = t2;
             }
             held.extend(rest);
