@@ -106,7 +106,7 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
         ),
         (
             format!("state samples for timeseries.csv ({n} nodes × {} s)", secs),
-            2 * 48 * n * (per(secs / sc.state_interval.as_secs_f64().max(1e-9)) + 1),
+            2 * 64 * n * (per(secs / sc.state_interval.as_secs_f64().max(1e-9)) + 1),
         ),
         ("process".into(), 24 * MIB),
     ];

@@ -19,6 +19,7 @@ use crate::protocol::{Downlink, ExternalInput, FrameKind, NodeId, RxInfo, TxRequ
 use crate::queue::IndexedHeap;
 use crate::rng::{frame_key, link_key, LinkRng};
 use crate::scenario::Scenario;
+use crate::surface::{StatsSample, SurfaceEvent, Tap};
 use crate::time::SimTime;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -62,6 +63,8 @@ struct PendingTx {
 #[derive(Debug, Clone)]
 struct Radio {
     kin: Kinematics,
+    /// The motion segment before `kin` (for state samples reported after a turn).
+    prev_kin: Kinematics,
     /// Transmissions so far (keys this node's link draws).
     tx_seq: u64,
     /// Index into `air` of the frame this node is transmitting.
@@ -221,6 +224,8 @@ pub struct ChannelEngine {
     pub stats: EngineStats,
     /// Every external input applied, with its node and instant, in the order applied.
     pub inputs: Vec<(NodeId, SimTime, ExternalInput)>,
+    /// The user-facing stream, when enabled.
+    surface: Option<Tap>,
 }
 
 impl ChannelEngine {
@@ -230,6 +235,7 @@ impl ChannelEngine {
         let radios = (0..sc.nodes())
             .map(|_| Radio {
                 kin: Kinematics::fixed(0.0, 0.0),
+                prev_kin: Kinematics::fixed(0.0, 0.0),
                 tx_seq: 0,
                 transmitting: None,
                 busy: false,
@@ -270,6 +276,7 @@ impl ChannelEngine {
             parallel_from: (LINK_THREADS.load(std::sync::atomic::Ordering::Relaxed) > 1).then_some(PARALLEL_MIN_NODES),
             stats: EngineStats::default(),
             inputs: Vec::new(),
+            surface: None,
             sc,
         }
     }
@@ -331,6 +338,7 @@ impl ChannelEngine {
                 o.base_m = o.at(k.t) + (k.x_m - xo).hypot(k.y_m - yo);
                 o.since = k.t.max(o.since);
                 o.speed_mps = k.speed_mps();
+                r.prev_kin = r.kin;
                 r.kin = k;
                 self.positions_at = None;
             }
@@ -346,6 +354,9 @@ impl ChannelEngine {
             }
             Uplink::Input { input, dropped } => {
                 self.metrics.on_input(from, now, &input, dropped);
+                if let Some(tap) = &mut self.surface {
+                    tap.events.push(SurfaceEvent::Input { node: from, t: now, input: input.clone() });
+                }
                 self.inputs.push((from, now, input));
             }
             Uplink::CancelTx { req_id } => {
@@ -360,7 +371,22 @@ impl ChannelEngine {
                 self.ensure_positions(now);
                 self.metrics.on_generated(from, msg_id, gen_time, &self.positions);
             }
-            Uplink::State(s) => self.metrics.on_state(from, s),
+            Uplink::State(s) => {
+                let r = &self.radios[from as usize];
+                let k = crate::surface::segment_at(&r.kin, &r.prev_kin, s.t);
+                let (x_m, y_m) = k.position_at(s.t);
+                self.metrics.on_state(from, s, (x_m, y_m));
+                if let Some(tap) = &mut self.surface {
+                    tap.events.push(SurfaceEvent::State {
+                        node: from,
+                        state: s,
+                        x_m,
+                        y_m,
+                        vx_mps: k.vx_mps,
+                        vy_mps: k.vy_mps,
+                    });
+                }
+            }
         }
         Ok(())
     }
@@ -377,6 +403,9 @@ impl ChannelEngine {
         }
         self.down[node as usize] = true;
         self.metrics.mark_down(node, self.now);
+        if let Some(tap) = &mut self.surface {
+            tap.events.push(SurfaceEvent::Down { node, t: self.now });
+        }
     }
 
     fn check_uplink(&self, from: NodeId, up: &Uplink) -> Result<(), UplinkError> {
@@ -553,6 +582,9 @@ impl ChannelEngine {
     pub fn advance(&mut self, t: SimTime) -> Vec<(NodeId, Downlink)> {
         debug_assert!(t >= self.now);
         self.now = t;
+        if self.surface.is_some() {
+            self.surface_stats(t);
+        }
         // Every frame end at `t` precedes every start, in frame-id order.
         let mut ended = false;
         while let Some(&Reverse((et, id))) = self.ends.peek() {
@@ -579,7 +611,55 @@ impl ChannelEngine {
             // Popped in (instant, node) order: already sorted and distinct.
             self.start_frames(&batch, t);
         }
+        if let Some(tap) = &mut self.surface {
+            for (id, d) in &self.out {
+                let index = tap.index[*id as usize];
+                tap.index[*id as usize] += 1;
+                if let Downlink::Rx(info) = d {
+                    tap.events.push(SurfaceEvent::Rx { node: *id, index, info: info.clone() });
+                }
+            }
+        }
         std::mem::take(&mut self.out)
+    }
+
+    /// Collect the user-facing stream ([`crate::surface`]) from now on: deliveries,
+    /// state samples, statistics and external inputs, for [`ChannelEngine::take_surface`].
+    pub fn enable_surface(&mut self) {
+        if self.surface.is_none() {
+            self.surface = Some(Tap::new(self.radios.len()));
+        }
+    }
+
+    /// The stream's events since the last call (empty without [`ChannelEngine::enable_surface`]).
+    pub fn take_surface(&mut self) -> Vec<SurfaceEvent> {
+        self.surface.as_mut().map(|t| std::mem::take(&mut t.events)).unwrap_or_default()
+    }
+
+    /// Put the transport's lag behind the wall clock [s] into the next statistics.
+    pub fn set_lag_s(&mut self, lag_s: f64) {
+        if let Some(tap) = &mut self.surface {
+            tap.lag_s = lag_s;
+        }
+    }
+
+    /// Statistics samples due at or before `t` (taken before anything at `t` happens:
+    /// they hold everything before `t`, which is everything before their instant).
+    fn surface_stats(&mut self, t: SimTime) {
+        let Some(tap) = &mut self.surface else { return };
+        while tap.next_stats <= t && tap.next_stats <= self.sc.end {
+            let m = &self.metrics;
+            tap.events.push(SurfaceEvent::Stats(StatsSample {
+                t: tap.next_stats,
+                frames_transmitted: m.frames.transmitted,
+                frames_decoded: m.frames.decoded,
+                collisions: m.frames.collisions,
+                cbr: m.cbr_mean(),
+                blr: m.blr().unwrap_or(f64::NAN),
+                lag_s: tap.lag_s,
+            }));
+            tap.next_stats += crate::surface::STATS_PERIOD;
+        }
     }
 
     /// Evaluate the links of a frame from node `i` (its `tx_seq`-th transmission) at
@@ -883,6 +963,9 @@ impl ChannelEngine {
 
     /// Close the run at `end`: frames still on air are not counted as receptions.
     pub fn finish(&mut self, end: SimTime) {
+        if self.surface.is_some() {
+            self.surface_stats(end);
+        }
         self.now = self.now.max(end);
         self.metrics.finish(end);
     }

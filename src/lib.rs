@@ -17,6 +17,7 @@
 // Units are written in brackets, `[dBm]`, `[s]`: they are not intra-doc links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
+pub mod bag;
 pub mod budget;
 pub mod channel;
 pub mod config;
@@ -36,5 +37,6 @@ pub mod record;
 pub mod rng;
 pub mod ros2;
 pub mod scenario;
+pub mod surface;
 pub mod sweep;
 pub mod time;

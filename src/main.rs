@@ -256,6 +256,33 @@ struct RunArgs {
     /// No progress bar and no human summary.
     #[arg(long, short)]
     quiet: bool,
+    #[command(flatten)]
+    surface: SurfaceArgs,
+}
+
+/// What to do with the user-facing topics besides DDS.
+#[derive(Args)]
+struct SurfaceArgs {
+    /// Record the user-facing topics as a rosbag2 folder (MCAP + metadata.yaml) in DIR,
+    /// default OUT/bag (README, "Recordings").
+    #[arg(long, value_name = "DIR", num_args = 0..=1)]
+    record: Option<Option<PathBuf>>,
+}
+
+impl SurfaceArgs {
+    /// The sinks asked for, created (a bad directory fails before the run).
+    fn sinks(&self, sc: &Arc<Scenario>, out: &Option<PathBuf>) -> Result<v2x_emu::surface::Sinks> {
+        let mut sinks = v2x_emu::surface::Sinks::default();
+        if let Some(dir) = &self.record {
+            let dir = match (dir, out) {
+                (Some(d), _) => d.clone(),
+                (None, Some(o)) => o.join("bag"),
+                (None, None) => bail!("--record without a directory needs --out (it records into OUT/bag)"),
+            };
+            sinks.0.push(Box::new(v2x_emu::bag::BagWriter::create(&dir, sc.clone())?));
+        }
+        Ok(sinks)
+    }
 }
 
 #[derive(Args)]
@@ -264,6 +291,8 @@ struct ChannelArgs {
     scenario: ScenarioArgs,
     #[command(flatten)]
     ros2: Ros2Args,
+    #[command(flatten)]
+    surface: SurfaceArgs,
     /// Output directory for summary.json and the CSVs.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -526,6 +555,12 @@ fn finish_run(
         if let Some(dir) = out {
             println!("  outputs in {}", dir.display());
         }
+        for r in &result.sink_reports {
+            println!("  {r}");
+        }
+    }
+    if let Some(e) = &result.sink_error {
+        bail!("{e} (the other outputs are written)");
     }
     if let Some(e) = failure {
         bail!("{e} (outputs gathered so far written, marked partial)");
@@ -639,6 +674,7 @@ fn cmd_run(a: RunArgs) -> Result<()> {
             ros2::wire::name_list(&sc, sc.emulated..sc.vehicles)
         );
     }
+    let sinks = a.surface.sinks(&sc, &a.out)?;
     let stop = stop_on_signals("finishing the run and writing partial outputs");
     let bar = progress_bar(a.quiet, config.duration_s);
     let show = |t: v2x_emu::time::SimTime| {
@@ -655,7 +691,7 @@ fn cmd_run(a: RunArgs) -> Result<()> {
                 );
             }
             let stop = stop.clone();
-            let r = direct::run(sc, |t| {
+            let r = direct::run_with(sc, sinks, |t| {
                 show(t);
                 !stop.load(Ordering::Relaxed)
             });
@@ -667,7 +703,7 @@ fn cmd_run(a: RunArgs) -> Result<()> {
                 opts.pin_cpu = ros2::current_cpu();
             }
             announce_externals(&sc, a.quiet);
-            ros2_outcome(ros2::run(sc, opts, stop.clone(), show))?
+            ros2_outcome(ros2::run(sc, opts, sinks, stop.clone(), show))?
         }
     };
     if let Some(b) = bar {
@@ -681,6 +717,9 @@ fn cmd_run(a: RunArgs) -> Result<()> {
 fn cmd_replay(dir: &std::path::Path, a: &RunArgs) -> Result<()> {
     if a.transport != TransportArg::Direct {
         bail!("--replay runs on the direct transport: pass --transport direct");
+    }
+    if a.surface.record.is_some() {
+        bail!("--record is not available with --replay: record the original run (its recording is the same on either transport)");
     }
     if a.ros2.pace != "max" {
         bail!("--pace {}: a replay runs as fast as it can (the inputs carry their instants)", a.ros2.pace);
@@ -755,7 +794,8 @@ fn cmd_channel(a: ChannelArgs) -> Result<()> {
         }
     };
     announce_externals(&sc, a.quiet);
-    let (result, transport_stats, failure) = ros2_outcome(ros2::run_channel(sc, opts, stop, show))?;
+    let sinks = a.surface.sinks(&sc, &a.out)?;
+    let (result, transport_stats, failure) = ros2_outcome(ros2::run_channel(sc, opts, sinks, stop, show))?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
@@ -872,6 +912,54 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
         }
         println!("floor_s: the link arithmetic alone for the same links (distance, the link's draws, path loss and gain) in one thread; x_floor = wall_s / floor_s; rss_mb: the bench process's peak so far");
         println!("answers: instants at which a node must answer (ros2 round trips); la_bound: round trips with a lookahead up to the next channel event (an upper bound of what lookahead saves); la_busy: with the window of this model (to the next channel event, or one slot after the step of a node whose medium is idle)");
+        // The cost of recording (run --record), side by side with the same run without.
+        println!(
+            "recording (run --record: MCAP, zstd chunks), direct transport, {} s simulated, best of {}",
+            a.duration, a.repeat
+        );
+        println!(
+            "{:>8} {:>8} {:>9} {:>11} {:>9} {:>10} {:>8} {:>11}",
+            "vehicles", "radius_m", "wall_s", "wall_rec_s", "overhead", "messages", "mcap_mb", "us_per_msg"
+        );
+        for (v, r) in [(20u32, 250.0), (80, 250.0)] {
+            let sc = scenario(v, r)?;
+            let (mut plain, mut rec) = (f64::INFINITY, f64::INFINITY);
+            let mut info = (0u64, 0.0);
+            let dir = std::env::temp_dir().join(format!("v2x-emu-bench-bag-{}", std::process::id()));
+            for _ in 0..a.repeat.max(1) {
+                let t0 = Instant::now();
+                let _ = direct::run(sc.clone(), |_| true);
+                plain = plain.min(t0.elapsed().as_secs_f64());
+                let t0 = Instant::now();
+                let mut sinks = v2x_emu::surface::Sinks::default();
+                sinks.0.push(Box::new(v2x_emu::bag::BagWriter::create(&dir, sc.clone())?));
+                let res = direct::run_with(sc.clone(), sinks, |_| true);
+                rec = rec.min(t0.elapsed().as_secs_f64());
+                if let Some(e) = res.sink_error {
+                    bail!("bench recording: {e}");
+                }
+                let meta = std::fs::read_to_string(dir.join(v2x_emu::bag::METADATA_FILE))?;
+                let messages = meta
+                    .lines()
+                    .find_map(|l| l.trim().strip_prefix("message_count: "))
+                    .and_then(|n| n.parse().ok())
+                    .unwrap_or(0);
+                let mb = std::fs::metadata(dir.join(v2x_emu::bag::MCAP_FILE))?.len() as f64 / 1e6;
+                info = (messages, mb);
+            }
+            let _ = std::fs::remove_dir_all(&dir);
+            println!(
+                "{:>8} {:>8} {:>9.3} {:>11.3} {:>8.1}x {:>10} {:>8.1} {:>11.2}",
+                v,
+                r,
+                plain,
+                rec,
+                rec / plain,
+                info.0,
+                info.1,
+                (rec - plain) * 1e6 / info.0.max(1) as f64
+            );
+        }
     }
     if a.transport != BenchTransport::Direct {
         let (domain_id, discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;
@@ -913,7 +1001,7 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 let t0 = Instant::now();
                 // Start-up: from the call to the first step (the first progress report).
                 let first = std::sync::Mutex::new(None::<f64>);
-                let out = ros2::run(sc.clone(), opts, Arc::new(AtomicBool::new(false)), |_| {
+                let out = ros2::run(sc.clone(), opts, Default::default(), Arc::new(AtomicBool::new(false)), |_| {
                     let mut f = first.lock().expect("not poisoned");
                     f.get_or_insert_with(|| t0.elapsed().as_secs_f64());
                 });

@@ -233,6 +233,29 @@ impl ReceptionCounts {
     }
 }
 
+/// One row of `nodes.csv`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NodeRow {
+    /// Node name.
+    pub node: String,
+    /// `vehicle` or `rsu`.
+    pub kind: &'static str,
+    /// Frames it put on air [frames].
+    pub transmitted: u64,
+    /// Frames it decoded [frames].
+    pub decoded: u64,
+    /// Frames too weak to decode even alone [frames].
+    pub below_snr: u64,
+    /// Frames missed while it was transmitting [frames].
+    pub half_duplex: u64,
+    /// Frames missed while locked on another [frames].
+    pub receiver_busy: u64,
+    /// Frames lost to SINR below the threshold [frames].
+    pub sinr_collision: u64,
+    /// Its channel busy ratio over [warmup, end) (empty for an empty span).
+    pub cbr: Option<f64>,
+}
+
 /// Frame counts.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
 pub struct FrameCounts {
@@ -310,6 +333,8 @@ pub struct Metrics {
     /// Every (frame, receiver) reception by outcome.
     pub receptions: ReceptionCounts,
     rx_by_node: Vec<ReceptionCounts>,
+    /// Frames put on air, per node.
+    tx_by_node: Vec<u64>,
     pairs: PairCounts,
     awareness: PairCounts,
     causes: DropCauses,
@@ -325,7 +350,7 @@ pub struct Metrics {
     pub ipg: Histogram,
     /// Peak age of information just before each update.
     pub peak_aoi: Histogram,
-    states: Vec<(NodeId, NodeState)>,
+    states: Vec<(NodeId, NodeState, (f64, f64))>,
     generated_in_window: u64,
     anomalies: u64,
     down: Vec<bool>,
@@ -458,6 +483,10 @@ pub struct StateRow {
     pub dropped: u32,
     /// Channel busy ratio at the node over the preceding window (empty at t < window).
     pub cbr: Option<f64>,
+    /// Position at the sample instant [m].
+    pub x_m: f64,
+    /// Position at the sample instant [m].
+    pub y_m: f64,
 }
 
 impl Metrics {
@@ -479,6 +508,7 @@ impl Metrics {
             prr: Vec::new(),
             receptions: ReceptionCounts::default(),
             rx_by_node: vec![ReceptionCounts::default(); n],
+            tx_by_node: vec![0; n],
             pairs: PairCounts::default(),
             awareness: PairCounts::default(),
             causes: DropCauses::default(),
@@ -632,6 +662,9 @@ impl Metrics {
     /// A frame went on air; `cw` is the window its backoff was drawn from [slots].
     pub fn on_tx_start(&mut self, tx: NodeId, f: &Frame, cw: u32, _t: SimTime) {
         self.frames.transmitted += 1;
+        if let Some(c) = self.tx_by_node.get_mut(tx as usize) {
+            *c += 1;
+        }
         match (f.kind, f.attempt) {
             (FrameKind::Relay, _) => self.frames.relays += 1,
             (FrameKind::Beacon, 0) => self.frames.beacons += 1,
@@ -774,13 +807,13 @@ impl Metrics {
 
     /// A state sample from node `j`. Transports may deliver samples late; every use
     /// sorts them by (time, node) first, so the order of arrival never matters.
-    pub fn on_state(&mut self, j: NodeId, s: NodeState) {
-        self.states.push((j, s));
+    pub fn on_state(&mut self, j: NodeId, s: NodeState, position_m: (f64, f64)) {
+        self.states.push((j, s, position_m));
     }
 
-    fn sorted_states(&self) -> Vec<&(NodeId, NodeState)> {
-        let mut v: Vec<&(NodeId, NodeState)> = self.states.iter().collect();
-        v.sort_by_key(|(j, s)| (s.t, *j));
+    fn sorted_states(&self) -> Vec<&(NodeId, NodeState, (f64, f64))> {
+        let mut v: Vec<&(NodeId, NodeState, (f64, f64))> = self.states.iter().collect();
+        v.sort_by_key(|(j, s, _)| (s.t, *j));
         v
     }
 
@@ -869,6 +902,24 @@ impl Metrics {
         self.causes
     }
 
+    /// Per node: frames put on air and reception outcomes, for `nodes.csv`.
+    pub fn node_rows<'a>(&'a self, name: impl Fn(NodeId) -> String + 'a) -> impl Iterator<Item = NodeRow> + 'a {
+        (0..self.rx_by_node.len() as NodeId).map(move |j| {
+            let r = self.rx_by_node[j as usize];
+            NodeRow {
+                node: name(j),
+                kind: if j < self.vehicles { "vehicle" } else { "rsu" },
+                transmitted: self.tx_by_node[j as usize],
+                decoded: r.decoded,
+                below_snr: r.below_snr,
+                half_duplex: r.half_duplex,
+                receiver_busy: r.receiver_busy,
+                sinr_collision: r.sinr_collision,
+                cbr: self.cbr_at(j),
+            }
+        })
+    }
+
     /// Reception outcomes at one node (None for an unknown id).
     pub fn receptions_at(&self, node: NodeId) -> Option<ReceptionCounts> {
         self.rx_by_node.get(node as usize).copied()
@@ -953,8 +1004,8 @@ impl Metrics {
         let xs: Vec<f64> = self
             .sorted_states()
             .into_iter()
-            .filter(|(j, s)| *j >= self.vehicles && s.t >= self.warmup)
-            .map(|(_, s)| s.tx_power_dbm)
+            .filter(|(j, s, _)| *j >= self.vehicles && s.t >= self.warmup)
+            .map(|(_, s, _)| s.tx_power_dbm)
             .collect();
         (!xs.is_empty()).then(|| xs.iter().sum::<f64>() / xs.len() as f64)
     }
@@ -964,8 +1015,8 @@ impl Metrics {
         let xs: Vec<f64> = self
             .sorted_states()
             .into_iter()
-            .filter(|(j, s)| *j < self.vehicles && s.t >= self.warmup)
-            .map(|(_, s)| s.n_est as f64)
+            .filter(|(j, s, _)| *j < self.vehicles && s.t >= self.warmup)
+            .map(|(_, s, _)| s.n_est as f64)
             .collect();
         (!xs.is_empty()).then(|| xs.iter().sum::<f64>() / xs.len() as f64)
     }
@@ -1005,7 +1056,7 @@ impl Metrics {
     pub fn state_rows<'a>(&'a self, name: impl Fn(NodeId) -> String + 'a) -> impl Iterator<Item = StateRow> + 'a {
         let rows = self.sorted_states();
         let w = self.cbr_window.as_nanos().max(1);
-        rows.into_iter().map(move |&(j, s)| {
+        rows.into_iter().map(move |&(j, s, (x_m, y_m))| {
             let k = s.t.as_nanos() / w;
             let cbr = (k >= 1 && s.t.as_nanos() % w == 0 && s.t <= self.end)
                 .then(|| self.busy[j as usize].windows.get(k as usize - 1).copied().unwrap_or(0))
@@ -1021,6 +1072,8 @@ impl Metrics {
                 queue_len: s.queue_len,
                 dropped: s.dropped,
                 cbr,
+                x_m,
+                y_m,
             }
         })
     }

@@ -336,10 +336,11 @@ struct CdfRow {
 
 /// Every file a run may write into its output directory; one not written by this run
 /// is removed, so nothing of an earlier run is left beside the new outputs.
-pub const OUTPUT_FILES: [&str; 7] = [
+pub const OUTPUT_FILES: [&str; 8] = [
     "summary.json",
     "delay_cdf.csv",
     "prr_distance.csv",
+    "nodes.csv",
     "timeseries.csv",
     "transport.json",
     crate::record::SCENARIO_FILE,
@@ -387,12 +388,15 @@ pub fn render(r: &RunResult) -> anyhow::Result<(Summary, Vec<OutputFile>)> {
         r.metrics.delay_cdf(cdf_step(r.scenario.deadline)).into_iter().map(|(delay_s, cdf)| CdfRow { delay_s, cdf }),
     )?;
     let prr = csv_bytes(r.metrics.prr_rows())?;
+    let sc = r.scenario.clone();
+    let nodes = csv_bytes(r.metrics.node_rows(move |j| sc.node_name(j)))?;
     let (scenario, record) = crate::record::render_files(&r.scenario, &r.inputs, r.end(), r.partial)?;
     Ok((
         summary,
         vec![
             ("delay_cdf.csv", cdf),
             ("prr_distance.csv", prr),
+            ("nodes.csv", nodes),
             (crate::record::SCENARIO_FILE, scenario.into_bytes()),
             (crate::record::RECORD_FILE, record.into_bytes()),
             ("summary.json", json.into_bytes()),

@@ -31,7 +31,7 @@ pub const RECORD_FILE: &str = "external_inputs.jsonl";
 /// The complete configuration in a run's output directory.
 pub const SCENARIO_FILE: &str = "scenario.toml";
 /// The outputs a replay must reproduce exactly, besides `summary.json`.
-pub const EXACT_FILES: [&str; 4] = ["delay_cdf.csv", "prr_distance.csv", "timeseries.csv", RECORD_FILE];
+pub const EXACT_FILES: [&str; 5] = ["delay_cdf.csv", "prr_distance.csv", "nodes.csv", "timeseries.csv", RECORD_FILE];
 /// The `summary.json` fields that differ between transports by definition.
 pub const TRANSPORT_FIELDS: [&str; 2] = ["transport", "wall_time_s"];
 

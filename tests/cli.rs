@@ -89,7 +89,10 @@ fn default_run_writes_every_summary_field_and_the_csvs() {
     let head = |f: &str| std::fs::read_to_string(d.path().join(f)).unwrap().lines().next().unwrap().to_string();
     assert_eq!(head("delay_cdf.csv"), "delay_s,cdf");
     assert_eq!(head("prr_distance.csv"), "distance_from_m,distance_to_m,attempts,received,prr");
-    assert_eq!(head("timeseries.csv"), "t_s,node,kind,n_est,cw,beacon_rate_hz,tx_power_dbm,queue_len,dropped,cbr");
+    assert_eq!(
+        head("timeseries.csv"),
+        "t_s,node,kind,n_est,cw,beacon_rate_hz,tx_power_dbm,queue_len,dropped,cbr,x_m,y_m"
+    );
     let ts = std::fs::read_to_string(d.path().join("timeseries.csv")).unwrap();
     // 84 nodes, every 100 ms over 5 s.
     assert_eq!(ts.lines().count() - 1, 84 * 50);

@@ -284,7 +284,17 @@ fn rclpy_stack_drives_an_external_vehicle_reliable() {
     let out = d.path().join("run");
     let emu = spawn(v2x(
         41,
-        &["run", "--config", cfg.to_str().unwrap(), "--pace", "realtime", "-q", "--out", out.to_str().unwrap()],
+        &[
+            "run",
+            "--config",
+            cfg.to_str().unwrap(),
+            "--pace",
+            "realtime",
+            "-q",
+            "--out",
+            out.to_str().unwrap(),
+            "--record",
+        ],
     ));
     let report = d.path().join("report.json");
     let py = spawn(python(
@@ -298,6 +308,32 @@ fn rclpy_stack_drives_an_external_vehicle_reliable() {
     ok(&e, "v2x-emu run");
     ok(&p, "the rclpy stack");
     check_run(&out, &report, 6);
+    // The recording has every pose and payload the stack gave, on their topics, and
+    // the independent readers agree with the CSVs on a paced run too.
+    let meta = std::fs::read_to_string(out.join("bag/metadata.yaml")).unwrap();
+    let count = |topic: &str| -> usize {
+        let at = meta.find(&format!("name: {topic}\n")).unwrap_or_else(|| panic!("{topic} not in metadata.yaml"));
+        let rest = &meta[at..];
+        let c = rest.find("message_count: ").unwrap() + "message_count: ".len();
+        rest[c..].lines().next().unwrap().trim().parse().unwrap()
+    };
+    let rec = std::fs::read_to_string(out.join("external_inputs.jsonl")).unwrap();
+    let poses = rec.lines().filter(|l| l.contains("\"pose\"")).count();
+    let payloads = rec.lines().filter(|l| l.contains("\"payload\"")).count();
+    assert!(poses > 20, "{poses} poses");
+    assert_eq!(count("/localization/kinematic_state"), poses, "poses recorded");
+    assert_eq!(count("/v2x/ego/tx"), payloads, "payloads recorded");
+    let o = Command::new("python3").arg(root().join("tests/bag/check_bag.py")).arg(&out).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    if std::env::var_os("V2X_REQUIRE_INTEROP").is_some() || o.status.success() {
+        assert!(
+            o.status.success(),
+            "readers disagree on the paced recording:\n{text}\n{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    } else {
+        eprintln!("readers not checked (tests/setup.sh installs rosbags, mcap-ros2-support, pymcap-cli): {text}");
+    }
 }
 
 #[test]
@@ -410,4 +446,30 @@ fn colcon_generated_types_import() {
     let o = c.output().unwrap();
     ok(&o, "the generated v2x_msgs types");
     assert_eq!(String::from_utf8_lossy(&o.stdout).trim(), "ok");
+}
+
+/// The RIHS01 type hashes we compute (put in recordings) are the ones rosidl generates:
+/// every type we declare, against ROS 2 Jazzy's packages and colcon's v2x_msgs.
+#[test]
+fn our_type_hashes_are_rosidls() {
+    let Some(st) = stack() else { return };
+    let mut checked = 0;
+    for spec in v2x_emu::ros2::msgs::all_specs() {
+        let share = if spec.package == "v2x_msgs" { st.1.join("install/v2x_msgs/share") } else { st.0.join("share") };
+        let path = share.join(spec.package).join("msg").join(format!("{}.json", spec.name));
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let j: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let full = format!("{}/msg/{}", spec.package, spec.name);
+        let theirs = j["type_hashes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|h| h["type_name"] == full.as_str())
+            .and_then(|h| h["hash_string"].as_str())
+            .unwrap_or_else(|| panic!("no hash for {full} in {}", path.display()))
+            .to_string();
+        assert_eq!(v2x_emu::ros2::typedesc::rihs01(&full).unwrap(), theirs, "{full}");
+        checked += 1;
+    }
+    assert!(checked >= 28, "{checked} types checked");
 }

@@ -124,6 +124,8 @@ fn an_interrupted_run_has_the_metrics_of_a_shorter_complete_run() {
         lost_nodes: Vec::new(),
         inputs: Vec::new(),
         tainted: false,
+        sink_reports: Vec::new(),
+        sink_error: None,
     };
     let whole = direct::run(sc(7.0), |_| true);
     let (a, b) = (serde_json::to_value(Summary::of(&cut)).unwrap(), serde_json::to_value(Summary::of(&whole)).unwrap());

@@ -7,6 +7,7 @@ use crate::node::Node;
 use crate::protocol::{Downlink, ExternalInput, NodeId, NodeMachine, Ready, TxEndReaction, Uplink};
 use crate::queue::IndexedHeap;
 use crate::scenario::Scenario;
+use crate::surface::Sinks;
 use crate::time::SimTime;
 use std::collections::VecDeque;
 use std::sync::Arc;
@@ -49,6 +50,8 @@ pub struct DirectNetwork {
     pub log: Option<Vec<(NodeId, Downlink)>>,
     /// Recorded external inputs still to apply, per node, in order.
     inputs: Vec<VecDeque<(SimTime, ExternalInput)>>,
+    /// Consumers of the user-facing stream (none by default).
+    pub sinks: Sinks,
 }
 
 impl DirectNetwork {
@@ -90,6 +93,7 @@ impl DirectNetwork {
             slot_group_end: None,
             log: None,
             inputs: vec![VecDeque::new(); n],
+            sinks: Sinks::default(),
         };
         for (id, t, input) in recorded {
             if let Some(q) = net.inputs.get_mut(id as usize) {
@@ -119,6 +123,35 @@ impl DirectNetwork {
     /// zero for a faithful record.
     pub fn unapplied_inputs(&self) -> usize {
         self.inputs.iter().map(VecDeque::len).sum()
+    }
+
+    /// Feed the user-facing stream to `sinks` from now on (finish them with
+    /// [`DirectNetwork::finish_sinks`] after the run).
+    pub fn with_sinks(mut self, sinks: Sinks) -> DirectNetwork {
+        if !sinks.is_empty() {
+            self.channel.enable_surface();
+        }
+        self.sinks = sinks;
+        self
+    }
+
+    fn feed_sinks(&mut self, now: SimTime) {
+        if !self.sinks.is_empty() {
+            let ev = self.channel.take_surface();
+            self.sinks.events(now, &ev);
+        }
+    }
+
+    /// Finish the sinks at `end`: their reports, or the first error.
+    pub fn finish_sinks(&mut self, end: SimTime) -> (Vec<String>, Option<String>) {
+        if self.sinks.is_empty() {
+            return (Vec::new(), None);
+        }
+        self.feed_sinks(end);
+        match self.sinks.finish(end) {
+            Ok(r) => (r, None),
+            Err(e) => (Vec::new(), Some(format!("{e:#}"))),
+        }
     }
 
     /// Record every downlink from now on in [`DirectNetwork::log`].
@@ -261,22 +294,31 @@ impl DirectNetwork {
             if t >= next_report {
                 if !progress(t) {
                     self.channel.finish(t);
+                    self.feed_sinks(t);
                     return (t, true);
                 }
                 next_report = t + crate::time::SimDuration::from_millis(1000);
             }
             self.step(t);
+            self.feed_sinks(t);
         }
         self.channel.finish(end);
+        self.feed_sinks(end);
         (end, false)
     }
 }
 
 /// Run a scenario on the direct transport.
 pub fn run(sc: Arc<Scenario>, progress: impl FnMut(SimTime) -> bool) -> RunResult {
+    run_with(sc, Sinks::default(), progress)
+}
+
+/// Run a scenario on the direct transport, feeding its user-facing stream to `sinks`.
+pub fn run_with(sc: Arc<Scenario>, sinks: Sinks, progress: impl FnMut(SimTime) -> bool) -> RunResult {
     let started = Instant::now();
-    let mut net = DirectNetwork::new(sc.clone());
+    let mut net = DirectNetwork::new(sc.clone()).with_sinks(sinks);
     let (reached, partial) = net.run_until_end(progress);
+    let (sink_reports, sink_error) = net.finish_sinks(reached);
     let wall_time_s = started.elapsed().as_secs_f64();
     RunResult {
         scenario: sc,
@@ -289,6 +331,8 @@ pub fn run(sc: Arc<Scenario>, progress: impl FnMut(SimTime) -> bool) -> RunResul
         lost_nodes: Vec::new(),
         inputs: std::mem::take(&mut net.channel.inputs),
         tainted: false,
+        sink_reports,
+        sink_error,
     }
 }
 
@@ -321,5 +365,7 @@ pub fn replay(
         transport: Transport::Direct,
         lost_nodes: Vec::new(),
         tainted: false,
+        sink_reports: Vec::new(),
+        sink_error: None,
     })
 }

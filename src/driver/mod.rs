@@ -53,6 +53,11 @@ pub struct RunResult {
     /// A protocol anomaly (a forged step acted on) may have changed the results; always
     /// false on the direct transport.
     pub tainted: bool,
+    /// What the consumers of the user-facing stream (a recording, a live view) report
+    /// at the end, one line each.
+    pub sink_reports: Vec<String>,
+    /// The first consumer that failed (e.g. the recording's disk filled up).
+    pub sink_error: Option<String>,
 }
 
 impl RunResult {

@@ -13,6 +13,7 @@
 //! | `/v2x/heartbeat` | `v2x_msgs/msg/Heartbeat` | every process | best effort, volatile, keep last 256 |
 
 pub mod msgs;
+pub mod typedesc;
 
 use ros2_client::qos::{Durability, History, WhenFull};
 use ros2_client::{Context, MessageTypeName, Name, NodeName, NodeOptions, QosProfile};

@@ -10,6 +10,7 @@ use crate::protocol::{Downlink, FrameKind, NodeId, Reactivity, TxEndReaction, Up
 use crate::ros2::msgs;
 use crate::ros2::{self as surface};
 use crate::scenario::Scenario;
+use crate::surface::Sinks;
 use crate::time::{SimDuration, SimTime};
 use futures::StreamExt;
 use ros2_client::{Context, Gid, Publisher, Subscription};
@@ -57,6 +58,8 @@ type Beats = Arc<Mutex<BTreeMap<[u8; 12], Instant>>>;
 
 /// The channel node and its endpoints.
 pub(super) struct ChannelSide {
+    /// Consumers of the user-facing stream.
+    sinks: Sinks,
     sc: Arc<Scenario>,
     run_id: String,
     opts: Ros2Options,
@@ -150,7 +153,13 @@ impl ChannelSide {
             heartbeat_pub: Some(heartbeat_pub),
             heartbeat_sub: Some(heartbeat_sub),
             _node: node,
+            sinks: Sinks::default(),
         })
+    }
+
+    /// Feed the run's user-facing stream to `sinks` (a recording, a live view).
+    pub(super) fn set_sinks(&mut self, sinks: Sinks) {
+        self.sinks = sinks;
     }
 
     /// The writers of each node's steps: node processes accept steps only from them.
@@ -265,6 +274,10 @@ impl ChannelSide {
         crate::ros2::mark_started();
 
         let mut engine = ChannelEngine::new(sc.clone());
+        let mut sinks = std::mem::take(&mut self.sinks);
+        if !sinks.is_empty() {
+            engine.enable_surface();
+        }
         let mut heap: BinaryHeap<Reverse<(SimTime, NodeId)>> = BinaryHeap::new();
         let mut lost: Vec<(NodeId, SimTime)> = Vec::new();
         let mut result: Result<(), Ros2Error> = Ok(());
@@ -661,6 +674,11 @@ impl ChannelSide {
             if result.is_err() {
                 break;
             }
+            if !sinks.is_empty() {
+                engine.set_lag_s(lag_s);
+                let ev = engine.take_surface();
+                sinks.events(reached, &ev);
+            }
             // Frames decoded by nodes that were not stepped: shown to listeners promptly.
             for id in 0..self.slots.len() {
                 if rx_listeners.listening[id] && !self.slots[id].rx.is_empty() {
@@ -702,6 +720,16 @@ impl ChannelSide {
             self.apply_answers(&mut engine, &up, &mut heap, &mut stats);
         }
         engine.finish(final_t);
+        let (sink_reports, sink_error) = if sinks.is_empty() {
+            (Vec::new(), None)
+        } else {
+            let ev = engine.take_surface();
+            sinks.events(final_t, &ev);
+            match sinks.finish(final_t) {
+                Ok(r) => (r, None),
+                Err(e) => (Vec::new(), Some(format!("{e:#}"))),
+            }
+        };
         stats.forged_downlinks = self.slots.iter().map(|s| s.forged_reported as u64).sum();
         stats.node_anomalies = self.slots.iter().map(|s| s.anomalies_reported as u64).sum();
         stats.tainted = stats.node_anomalies > 0 || stats.answers_to_unsent_steps > 0;
@@ -721,6 +749,8 @@ impl ChannelSide {
             lost_nodes: lost,
             inputs: std::mem::take(&mut engine.inputs),
             tainted: stats.tainted,
+            sink_reports,
+            sink_error,
         };
         match result {
             Ok(()) => Ok((run, stats)),

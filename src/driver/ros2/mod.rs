@@ -398,6 +398,7 @@ fn setup<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> Ros2Error + '_ {
 pub fn run(
     sc: Arc<Scenario>,
     opts: Ros2Options,
+    sinks: crate::surface::Sinks,
     stop: Arc<AtomicBool>,
     progress: impl FnMut(SimTime) + Send,
 ) -> Result<(RunResult, TransportStats), Failure> {
@@ -408,6 +409,7 @@ pub fn run(
         let ctx = surface::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
         let mut chan = channel::ChannelSide::new(&ctx, sc.clone(), run_id.clone(), &opts)?;
+        chan.set_sinks(sinks);
         let ids: Vec<NodeId> = (0..sc.nodes()).collect();
         let faults = host::Faults { stall: opts.stall, drop_every: opts.drop_every };
         let hosted = host::NodeHost::start(
@@ -484,6 +486,7 @@ fn check_paced(sc: &Scenario, pace: Pace) -> Result<(), Ros2Error> {
 pub fn run_channel(
     sc: Arc<Scenario>,
     opts: Ros2Options,
+    sinks: crate::surface::Sinks,
     stop: Arc<AtomicBool>,
     progress: impl FnMut(SimTime) + Send,
 ) -> Result<(RunResult, TransportStats), Failure> {
@@ -492,7 +495,8 @@ pub fn run_channel(
     runtime()?.block_on(async {
         let ctx = surface::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
-        let chan = channel::ChannelSide::new(&ctx, sc.clone(), run_id, &opts)?;
+        let mut chan = channel::ChannelSide::new(&ctx, sc.clone(), run_id, &opts)?;
+        chan.set_sinks(sinks);
         chan.run(&ctx, stop, progress).await
     })
 }
