@@ -96,7 +96,9 @@ pub struct BagWriter {
     error: Option<anyhow::Error>,
 }
 
-fn cdr<T: Serialize>(m: &T) -> Vec<u8> {
+/// A message as CDR bytes (little-endian, with the 4-byte encapsulation header), as
+/// DDS and recordings carry it.
+pub fn cdr_bytes<T: Serialize>(m: &T) -> Vec<u8> {
     let mut v = vec![0x00, 0x01, 0x00, 0x00]; // CDR little-endian encapsulation
                                               // Serialising our own plain structs into memory cannot fail.
     v.extend(cdr_encoding::to_vec::<T, byteorder::LittleEndian>(m).unwrap_or_default());
@@ -240,7 +242,7 @@ impl BagWriter {
     fn flush_to(&mut self, limit: SimTime) {
         while self.next_clock < limit && self.next_clock <= self.sc.end {
             let c = self.next_clock;
-            let bytes = cdr(&msgs::Clock { clock: c.into() });
+            let bytes = cdr_bytes(&msgs::Clock { clock: c.into() });
             self.pending_bytes += bytes.len();
             self.pending.insert((c.as_nanos(), Class::Clock, 0, 0), (self.clock, bytes));
             self.next_clock = c + CLOCK_PERIOD;
@@ -269,7 +271,7 @@ impl BagWriter {
                     orientation: msgs::Quaternion { x: 0.0, y: 0.0, z: (yaw / 2.0).sin(), w: (yaw / 2.0).cos() },
                 };
                 let bytes = match self.sc.external.vehicles[k as usize].pose_type {
-                    PoseType::Odometry => cdr(&msgs::Odometry {
+                    PoseType::Odometry => cdr_bytes(&msgs::Odometry {
                         header,
                         child_frame_id: "base_link".into(),
                         pose: msgs::PoseWithCovariance { pose: pose_msg, covariance: Default::default() },
@@ -281,13 +283,13 @@ impl BagWriter {
                             covariance: Default::default(),
                         },
                     }),
-                    PoseType::PoseStamped => cdr(&msgs::PoseStamped { header, pose: pose_msg }),
+                    PoseType::PoseStamped => cdr_bytes(&msgs::PoseStamped { header, pose: pose_msg }),
                 };
                 self.push(t, Class::Input, node, pose, bytes);
             }
             ExternalInput::Payload { data, air_bytes } => {
                 let m = msgs::Payload { data: data.to_vec(), size_on_air_bytes: *air_bytes };
-                self.push(t, Class::Input, node, tx, cdr(&m));
+                self.push(t, Class::Input, node, tx, cdr_bytes(&m));
             }
         }
     }
@@ -348,7 +350,7 @@ impl Sink for BagWriter {
                         *next = (*next).max(state.t + self.sc.state_interval);
                     }
                     let topic = self.state[*node as usize];
-                    self.push(state.t, Class::State, *node, topic, cdr(&m));
+                    self.push(state.t, Class::State, *node, topic, cdr_bytes(&m));
                 }
                 SurfaceEvent::Stats(s) => {
                     let m = msgs::ChannelStats {
@@ -360,7 +362,7 @@ impl Sink for BagWriter {
                         blr: s.blr,
                         lag_s: s.lag_s,
                     };
-                    self.push(s.t, Class::Stats, 0, self.stats, cdr(&m));
+                    self.push(s.t, Class::Stats, 0, self.stats, cdr_bytes(&m));
                 }
                 SurfaceEvent::Input { node, t, input } => self.input(*node, *t, input),
                 SurfaceEvent::Down { node, .. } => {
@@ -373,7 +375,7 @@ impl Sink for BagWriter {
         for ((t, node), frames) in rx {
             let m = msgs::RxFrames { stamp: t.into(), receiver: node, frames };
             let topic = self.rx[node as usize];
-            self.push(t, Class::Rx, node, topic, cdr(&m));
+            self.push(t, Class::Rx, node, topic, cdr_bytes(&m));
         }
         // Every message before the earliest sample still to come can be written.
         let mut limit = now;

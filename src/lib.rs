@@ -23,6 +23,7 @@ pub mod channel;
 pub mod config;
 pub mod driver;
 pub mod games;
+pub mod live;
 pub mod mac;
 pub mod metrics;
 pub mod mobility;

@@ -267,6 +267,11 @@ struct SurfaceArgs {
     /// default OUT/bag (README, "Recordings").
     #[arg(long, value_name = "DIR", num_args = 0..=1)]
     record: Option<Option<PathBuf>>,
+    /// Serve the run live over the Foxglove WebSocket protocol on ADDR (default
+    /// 127.0.0.1:8765, this host only): the user-facing topics and a 3D scene; best with
+    /// --pace realtime (README, "Live view").
+    #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = v2x_emu::live::DEFAULT_ADDR)]
+    foxglove: Option<String>,
 }
 
 impl SurfaceArgs {
@@ -280,6 +285,12 @@ impl SurfaceArgs {
                 (None, None) => bail!("--record without a directory needs --out (it records into OUT/bag)"),
             };
             sinks.0.push(Box::new(v2x_emu::bag::BagWriter::create(&dir, sc.clone())?));
+        }
+        if let Some(addr) = &self.foxglove {
+            let (host, port) = v2x_emu::live::parse_addr(addr)?;
+            let view = v2x_emu::live::LiveView::start(&host, port, sc.clone())?;
+            eprintln!("live view: ws://{host}:{} (Foxglove: Open connection, Foxglove WebSocket)", view.port());
+            sinks.0.push(Box::new(view));
         }
         Ok(sinks)
     }

@@ -161,6 +161,7 @@ fn outputs_are_whole_and_a_bad_out_fails_before_the_run() {
         [
             "delay_cdf.csv",
             "external_inputs.jsonl",
+            "nodes.csv",
             "notes.txt",
             "prr_distance.csv",
             "scenario.toml",

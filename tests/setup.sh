@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The independent ROS 2 / DDS peers of the test suite, from PyPI, versions pinned:
 #  * Cyclone DDS for Python (tests/interop/cyclone_peer.py), and the recording readers
-#    rosbags, mcap-ros2-support and pymcap-cli (tests/bag.rs), into this Python;
+#    rosbags, mcap-ros2-support and pymcap-cli (tests/bag.rs), and websockets and
+#    protobuf for the live-view client (tests/live.rs), into this Python;
 #  * rclpy on rcl + Fast DDS with colcon-built v2x_msgs (tests/rcl.rs), into
 #    target/rcl/ (tests/rcl/setup.sh).
 #  * OpenSSL for the `security` feature the tests build with (libssl-dev, pkg-config)
@@ -20,4 +21,6 @@ fi
 python3 -m pip install --quiet --disable-pip-version-check cyclonedds==11.0.1
 # Independent readers of recordings (tests/bag.rs, tests/bag/check_bag.py).
 python3 -m pip install --quiet --disable-pip-version-check rosbags==0.11.9 mcap==1.6.0 mcap-ros2-support==0.6.0 pymcap-cli==0.34.0
+# A plain WebSocket client of the live view (tests/live.rs, tests/live/fox_client.py).
+python3 -m pip install --quiet --disable-pip-version-check websockets==17.4 protobuf==7.37.0
 tests/rcl/setup.sh

@@ -210,6 +210,13 @@ pub fn topic(
     node.create_topic(&name, MessageTypeName::new("v2x_msgs", type_name), qos).map_err(|e| format!("{e:?}"))
 }
 
+/// `/v2x/markers` with the standard `visualization_msgs/msg/MarkerArray` type (RViz).
+pub fn markers_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, String> {
+    let name = Name::new("/v2x", "markers").map_err(|e| format!("{e:?}"))?;
+    node.create_topic(&name, MessageTypeName::new("visualization_msgs", "MarkerArray"), &qos_user(10))
+        .map_err(|e| format!("{e:?}"))
+}
+
 /// `/clock` with the standard `rosgraph_msgs/msg/Clock` type.
 pub fn clock_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, String> {
     let name = Name::new("/", "clock").map_err(|e| format!("{e:?}"))?;

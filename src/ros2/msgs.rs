@@ -109,7 +109,7 @@ macro_rules! ros_msg {
             pub const NAME: &'static str = $msg;
             /// Its name and fields.
             pub fn spec() -> MsgSpec {
-                MsgSpec { package: $pkg, name: $msg, fields: vec![ $( (stringify!($field), <$ty as RosType>::ros_type()) ),* ] }
+                MsgSpec { package: $pkg, name: $msg, fields: vec![ $( (stringify!($field).trim_start_matches("r#"), <$ty as RosType>::ros_type()) ),* ] }
             }
         }
     };
@@ -567,6 +567,121 @@ ros_msg! {
     }
 }
 
+ros_msg! {
+    /// `builtin_interfaces/Duration`.
+    #[derive(Copy, Default)]
+    RosDuration = "builtin_interfaces" / "Duration" {
+        /// Seconds.
+        sec: i32,
+        /// Nanoseconds within the second, < 1e9.
+        nanosec: u32,
+    }
+}
+
+ros_msg! {
+    /// `std_msgs/ColorRGBA`: components in [0, 1].
+    #[derive(Copy, Default)]
+    ColorRGBA = "std_msgs" / "ColorRGBA" {
+        /// Red.
+        r: f32,
+        /// Green.
+        g: f32,
+        /// Blue.
+        b: f32,
+        /// Opacity.
+        a: f32,
+    }
+}
+
+ros_msg! {
+    /// `sensor_msgs/CompressedImage` (a marker's texture; we send none).
+    #[derive(Default)]
+    CompressedImage = "sensor_msgs" / "CompressedImage" {
+        /// Header.
+        header: Header,
+        /// Image format.
+        format: String,
+        /// The image.
+        data: Vec<u8>,
+    }
+}
+
+ros_msg! {
+    /// `visualization_msgs/UVCoordinate`.
+    #[derive(Copy, Default)]
+    UVCoordinate = "visualization_msgs" / "UVCoordinate" {
+        /// u.
+        u: f32,
+        /// v.
+        v: f32,
+    }
+}
+
+ros_msg! {
+    /// `visualization_msgs/MeshFile` (we send none).
+    #[derive(Default)]
+    MeshFile = "visualization_msgs" / "MeshFile" {
+        /// File name.
+        filename: String,
+        /// File contents.
+        data: Vec<u8>,
+    }
+}
+
+ros_msg! {
+    /// `visualization_msgs/Marker` (ROS 2 Jazzy layout), for RViz on `/v2x/markers`.
+    #[derive(Default)]
+    Marker = "visualization_msgs" / "Marker" {
+        /// Frame and stamp.
+        header: Header,
+        /// Namespace.
+        ns: String,
+        /// Id within the namespace.
+        id: i32,
+        /// ARROW 0, CYLINDER 3, LINE_STRIP 4, LINE_LIST 5, TEXT_VIEW_FACING 9.
+        r#type: i32,
+        /// ADD 0, DELETE 2, DELETEALL 3.
+        action: i32,
+        /// Pose [m].
+        pose: Pose,
+        /// Scale [m].
+        scale: Vector3,
+        /// Colour.
+        color: ColorRGBA,
+        /// How long the marker lives (0: forever).
+        lifetime: RosDuration,
+        /// Re-transformed every frame.
+        frame_locked: bool,
+        /// Points of lines [m].
+        points: Vec<Point>,
+        /// Per-point colours.
+        colors: Vec<ColorRGBA>,
+        /// Texture resource (unused).
+        texture_resource: String,
+        /// Texture (unused).
+        texture: CompressedImage,
+        /// Texture coordinates (unused).
+        uv_coordinates: Vec<UVCoordinate>,
+        /// Text of a TEXT_VIEW_FACING marker.
+        text: String,
+        /// Mesh resource (unused).
+        mesh_resource: String,
+        /// Mesh file (unused).
+        mesh_file: MeshFile,
+        /// Mesh materials (unused).
+        mesh_use_embedded_materials: bool,
+    }
+}
+
+ros_msg! {
+    /// `visualization_msgs/MarkerArray`, published on `/v2x/markers`.
+    #[derive(Default)]
+    MarkerArray = "visualization_msgs" / "MarkerArray" {
+        /// The markers.
+        markers: Vec<Marker>,
+    }
+}
+
 /// Every message type declared here.
 pub fn all_specs() -> Vec<MsgSpec> {
     vec![
@@ -582,6 +697,13 @@ pub fn all_specs() -> Vec<MsgSpec> {
         TwistWithCovariance::spec(),
         Odometry::spec(),
         PoseStamped::spec(),
+        RosDuration::spec(),
+        ColorRGBA::spec(),
+        CompressedImage::spec(),
+        UVCoordinate::spec(),
+        MeshFile::spec(),
+        Marker::spec(),
+        MarkerArray::spec(),
         Payload::spec(),
         ExternalInput::spec(),
         Frame::spec(),

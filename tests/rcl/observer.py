@@ -3,7 +3,7 @@
 colcon generated from msg/.
 
 It decodes every user-facing topic (/clock, /v2x/<node>/rx, /v2x/<node>/state,
-/v2x/channel/stats) and finds every node and topic type through rclpy's graph API,
+/v2x/channel/stats, and the RViz scene on /v2x/markers) and finds every node and topic type through rclpy's graph API,
 which is what `ros2 node list` and `ros2 topic list -t` print. It checks what it saw
 and exits 1 naming each failed check.
 
@@ -22,6 +22,7 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from rosgraph_msgs.msg import Clock
 from v2x_msgs.msg import ChannelStats, NodeState, RxFrames
+from visualization_msgs.msg import MarkerArray
 
 
 def main():
@@ -39,7 +40,17 @@ def main():
     node = Node("observer")
     be = QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT, history=HistoryPolicy.KEEP_LAST)
     seen = {"clock": [], "stats": [], "rx": {n: 0 for n in names}, "state": {n: 0 for n in names},
-            "bad": [], "graph_nodes": [], "graph_topics": {}}
+            "bad": [], "graph_nodes": [], "graph_topics": {}, "markers": 0, "marker_ns": [], "marker_frames": []}
+
+    def on_markers(m):
+        seen["markers"] += 1
+        for mk in m.markers:
+            if mk.ns not in seen["marker_ns"]:
+                seen["marker_ns"].append(mk.ns)
+            if mk.header.frame_id not in seen["marker_frames"]:
+                seen["marker_frames"].append(mk.header.frame_id)
+            if mk.ns == "frames" and len(mk.points) != len(mk.colors):
+                seen["bad"].append(f"markers: {len(mk.points)} points, {len(mk.colors)} colours")
 
     def on_clock(m):
         seen["clock"].append(m.clock.sec + m.clock.nanosec * 1e-9)
@@ -68,6 +79,7 @@ def main():
 
     node.create_subscription(Clock, "/clock", on_clock, be)
     node.create_subscription(ChannelStats, "/v2x/channel/stats", on_stats, 10)
+    node.create_subscription(MarkerArray, "/v2x/markers", on_markers, 10)
     for n in names:
         node.create_subscription(RxFrames, f"/v2x/{n}/rx", on_rx(n), 100)
         node.create_subscription(NodeState, f"/v2x/{n}/state", on_state(n), be)
@@ -93,13 +105,18 @@ def main():
     for n in names:
         check(seen["rx"][n] > 0, f"/v2x/{n}/rx decoded ({seen['rx'][n]} frames)")
         check(seen["state"][n] > 0, f"/v2x/{n}/state decoded ({seen['state'][n]} samples)")
+    check(seen["markers"] > 3, f"/v2x/markers decoded ({seen['markers']} arrays)")
+    check(all(ns in seen["marker_ns"] for ns in ["area", "vehicles", "rsus", "labels", "frames"]),
+          f"marker namespaces {seen['marker_ns']}")
+    check(seen["marker_frames"] == ["map"], f"markers in frame map {seen['marker_frames']}")
     check(not seen["bad"], f"every decoded field in range {seen['bad'][:3]}")
     gn = seen["graph_nodes"]
     for n in ["channel"] + names:
         check(f"/v2x/{n}" in gn, f"node /v2x/{n} in the graph")
     gt = seen["graph_topics"]
     want = {"/clock": "rosgraph_msgs/msg/Clock", "/v2x/channel/stats": "v2x_msgs/msg/ChannelStats",
-            "/v2x/uplink": "v2x_msgs/msg/Uplink", "/v2x/scenario": "v2x_msgs/msg/Scenario"}
+            "/v2x/uplink": "v2x_msgs/msg/Uplink", "/v2x/scenario": "v2x_msgs/msg/Scenario",
+            "/v2x/markers": "visualization_msgs/msg/MarkerArray"}
     for n in names:
         want[f"/v2x/{n}/rx"] = "v2x_msgs/msg/RxFrames"
         want[f"/v2x/{n}/state"] = "v2x_msgs/msg/NodeState"

@@ -67,6 +67,7 @@ pub(super) struct ChannelSide {
     up_sub: Option<Subscription<msgs::Uplink>>,
     clock_pub: Publisher<msgs::Clock>,
     stats_pub: Publisher<msgs::ChannelStats>,
+    markers_pub: Option<Publisher<msgs::MarkerArray>>,
     down_pubs: Vec<Publisher<msgs::Downlink>>,
     rx_pubs: Vec<Publisher<msgs::RxFrames>>,
     scenario_pub: Publisher<msgs::Scenario>,
@@ -96,6 +97,13 @@ impl ChannelSide {
         let clock_pub = node.create_publisher::<msgs::Clock>(&clock_topic, None).map_err(setup("publisher /clock"))?;
         let stats_topic = t(&node, "/v2x/channel/stats", msgs::ChannelStats::NAME, &surface::qos_user(10))?;
         let stats_pub = node.create_publisher(&stats_topic, None).map_err(setup("publisher stats"))?;
+        // The RViz scene, in paced runs only (at --pace max nobody could watch it).
+        let markers_pub = if opts.pace == Pace::Max {
+            None
+        } else {
+            let mt = surface::markers_topic(&node).map_err(setup("topic /v2x/markers"))?;
+            Some(node.create_publisher::<msgs::MarkerArray>(&mt, None).map_err(setup("publisher /v2x/markers"))?)
+        };
         let sc_topic = t(&node, wire::SCENARIO, msgs::Scenario::NAME, &surface::qos_latched(1))?;
         let scenario_pub = node.create_publisher(&sc_topic, None).map_err(setup("publisher /v2x/scenario"))?;
         let mb_topic = t(&node, wire::MEMBERSHIP, msgs::Membership::NAME, &surface::qos_latched(64))?;
@@ -146,6 +154,7 @@ impl ChannelSide {
             up_sub: Some(up_sub),
             clock_pub,
             stats_pub,
+            markers_pub,
             down_pubs,
             rx_pubs,
             scenario_pub,
@@ -275,7 +284,9 @@ impl ChannelSide {
 
         let mut engine = ChannelEngine::new(sc.clone());
         let mut sinks = std::mem::take(&mut self.sinks);
-        if !sinks.is_empty() {
+        let mut scene = self.markers_pub.as_ref().map(|_| crate::live::SceneState::new(&sc));
+        let mut next_area = SimTime::ZERO;
+        if !sinks.is_empty() || scene.is_some() {
             engine.enable_surface();
         }
         let mut heap: BinaryHeap<Reverse<(SimTime, NodeId)>> = BinaryHeap::new();
@@ -422,6 +433,13 @@ impl ChannelSide {
                     lag_s,
                 };
                 let _ = self.stats_pub.async_publish(st).await;
+                if let (Some(p), Some(s)) = (&self.markers_pub, &mut scene) {
+                    let with_area = t >= next_area;
+                    if with_area {
+                        next_area = t + SimDuration::from_millis(1000);
+                    }
+                    let _ = p.async_publish(crate::live::marker_array(&sc, s, t, with_area)).await;
+                }
                 next_stats = SimTime(t.0 - t.0 % stats_period.0) + stats_period;
             }
             if t >= next_progress {
@@ -674,9 +692,14 @@ impl ChannelSide {
             if result.is_err() {
                 break;
             }
-            if !sinks.is_empty() {
+            if !sinks.is_empty() || scene.is_some() {
                 engine.set_lag_s(lag_s);
                 let ev = engine.take_surface();
+                if let Some(s) = &mut scene {
+                    for e in &ev {
+                        s.observe(e);
+                    }
+                }
                 sinks.events(reached, &ev);
             }
             // Frames decoded by nodes that were not stepped: shown to listeners promptly.
