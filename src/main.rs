@@ -1055,6 +1055,36 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 bail!("ros2 and direct summaries differ for {v} vehicles at {r} m");
             }
         }
+        // The cost of recording on this transport: 80 vehicles with and without --record.
+        {
+            let sc = scenario(80, 250.0)?;
+            let dir = std::env::temp_dir().join(format!("v2x-emu-bench-bag-ros2-{}", std::process::id()));
+            let mut walls = [f64::INFINITY; 2];
+            for rep in 0..a.repeat.max(1) {
+                for (k, record) in [false, true].into_iter().enumerate() {
+                    let mut opts = Ros2Options::new(Pace::Max, (domain_id + 150 + 2 * rep as u16 + k as u16) % 233, discovery);
+                    opts.pin_cpu = ros2::current_cpu();
+                    let mut sinks = v2x_emu::surface::Sinks::default();
+                    if record {
+                        sinks.0.push(Box::new(v2x_emu::bag::BagWriter::create(&dir, sc.clone())?));
+                    }
+                    let t0 = Instant::now();
+                    let (res, _) = ros2::run(sc.clone(), opts, sinks, Arc::new(AtomicBool::new(false)), |_| {})
+                        .map_err(|f| f.error)?;
+                    walls[k] = walls[k].min(t0.elapsed().as_secs_f64());
+                    if let Some(e) = res.sink_error {
+                        bail!("bench recording: {e}");
+                    }
+                }
+            }
+            let _ = std::fs::remove_dir_all(&dir);
+            println!(
+                "recording on ros2, 80 vehicles / 250 m: {:.3} s without, {:.3} s with --record ({:.2}x)",
+                walls[0],
+                walls[1],
+                walls[1] / walls[0]
+            );
+        }
         // The same network as three processes: the channel and two node processes.
         let (v, r) = (80u32, 250.0);
         let reference = direct::run(scenario(v, r)?, |_| true);
