@@ -16,6 +16,8 @@ WORKDIR /src
 COPY Cargo.toml Cargo.lock ./
 COPY config ./config
 COPY src ./src
+# The .msg files: the type definitions and hashes (src/ros2/typedesc.rs) include them.
+COPY msg ./msg
 # No debug info in the image: a smaller binary and a faster build.
 ENV CARGO_PROFILE_RELEASE_DEBUG=0
 # --build-arg FEATURES=security for DDS Security (the builder needs libssl-dev).
