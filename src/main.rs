@@ -1062,7 +1062,8 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             let mut walls = [f64::INFINITY; 2];
             for rep in 0..a.repeat.max(1) {
                 for (k, record) in [false, true].into_iter().enumerate() {
-                    let mut opts = Ros2Options::new(Pace::Max, (domain_id + 150 + 2 * rep as u16 + k as u16) % 233, discovery);
+                    let mut opts =
+                        Ros2Options::new(Pace::Max, (domain_id + 150 + 2 * rep as u16 + k as u16) % 233, discovery);
                     opts.pin_cpu = ros2::current_cpu();
                     let mut sinks = v2x_emu::surface::Sinks::default();
                     if record {
