@@ -82,7 +82,7 @@ const SCENARIO: [&str; 6] = ["--vehicles", "10", "--duration", "6", "--seed", "3
 
 /// The direct transport's outputs for `SCENARIO`.
 fn direct(dir: &Path) {
-    let mut args = vec!["run", "--transport", "direct", "--quiet", "--out", dir.to_str().unwrap()];
+    let mut args = vec!["run", "--transport", "direct", "--quiet", "--record", "--out", dir.to_str().unwrap()];
     args.extend(SCENARIO);
     let out = Command::new(bin()).args(&args).output().unwrap();
     assert!(out.status.success(), "{}", stderr(&out));
@@ -90,12 +90,20 @@ fn direct(dir: &Path) {
 
 fn assert_same_as_direct(dir: &Path, reference: &Path, layout: &str) {
     assert_eq!(science(summary(dir)), science(summary(reference)), "summary.json differs for {layout}");
-    for f in ["delay_cdf.csv", "prr_distance.csv", "timeseries.csv"] {
+    for f in ["delay_cdf.csv", "prr_distance.csv", "nodes.csv", "timeseries.csv"] {
         assert_eq!(
             std::fs::read(dir.join(f)).unwrap(),
             std::fs::read(reference.join(f)).unwrap(),
             "{f} differs for {layout}"
         );
+    }
+    // A channel run with --record records the same bytes as the direct transport.
+    if dir.join("bag").exists() {
+        let (a, b) = (
+            std::fs::read(dir.join("bag/v2x_0.mcap")).unwrap(),
+            std::fs::read(reference.join("bag/v2x_0.mcap")).unwrap(),
+        );
+        assert!(a.len() > 1000 && a == b, "the recording differs for {layout}");
     }
 }
 
@@ -109,7 +117,7 @@ fn channel_cmd(domain: u16, out: &Path, extra: &[&str]) -> Command {
 /// The channel and node processes hosting `groups`; returns the channel's output dir.
 fn split_run(domain: u16, groups: &[&str], tmp: &Path, name: &str) -> PathBuf {
     let out = tmp.join(name);
-    let ch = spawn(channel_cmd(domain, &out, &[]));
+    let ch = spawn(channel_cmd(domain, &out, &["--record"]));
     let nodes: Vec<Child> = groups.iter().map(|g| spawn(v2x(domain, &["nodes", "--ids", g]))).collect();
     let o = finish(ch, Duration::from_secs(90));
     assert!(o.status.success(), "channel failed: {}", stderr(&o));
