@@ -508,14 +508,16 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
         let (mut a, user_states) = wire::answer(&run_id, id, d.seq, t, ups, machine.ready(), &mut kin);
         a.forged_downlinks = forged.min(u32::MAX as u64) as u32;
         a.anomalies = anomalies.min(u32::MAX as u64) as u32;
+        if d.kind == kind::END {
+            // Told before the answer goes out: the channel can end the run (and say so
+            // in its heartbeat) as soon as it has every answer.
+            let _ = ended.send(id);
+        }
         if !drop_every.is_some_and(|n| n > 0 && d.seq % n == 0) {
             let _ = up.publish(a.clone());
         }
         last_seq = d.seq;
         last_answer = Some(a);
-        if d.kind == kind::END {
-            let _ = ended.send(id);
-        }
         if !user_states.is_empty() {
             let listening = state_topic.0.read().is_ok_and(|s| s.contains(&state_topic.1));
             if listening {
@@ -686,6 +688,10 @@ pub(super) async fn run_remote(
                                     node: names.clone(),
                                     reason: "the run was over before this process joined".into(),
                                 });
+                            }
+                            // END answers already given but not yet counted here.
+                            while host.ended.try_recv().is_ok() {
+                                ended += 1;
                             }
                             break Ok(ended == host.count);
                         }

@@ -151,6 +151,9 @@ pub fn answer(
         a.timer_msg_id = unless_relay_of.unwrap_or(0);
     }
     let mut states = Vec::new();
+    // The motion before this answer: a state sample taken before a turn reported in
+    // the same answer is placed on the segment it was taken on.
+    let before = *kin;
     for u in ups {
         match u {
             Uplink::Input { input, dropped } => a.inputs.push(msgs::ExternalInput::from_proto(&input, dropped)),
@@ -164,7 +167,11 @@ pub fn answer(
                 a.generated.push(msgs::Generated { msg_id, gen_time: gen_time.into() })
             }
             Uplink::State(s) => {
-                let m = msgs::NodeState::from_proto(id, &s, kin.as_ref());
+                let seg = match (*kin, before) {
+                    (Some(cur), Some(prev)) => Some(crate::surface::segment_at(&cur, &prev, s.t)),
+                    (cur, _) => cur,
+                };
+                let m = msgs::NodeState::from_proto(id, &s, seg.as_ref());
                 states.push(m.clone());
                 a.states.push(m);
             }
