@@ -338,14 +338,7 @@ impl Sink for BagWriter {
                     rx.entry((info.t, *node)).or_default().push(msgs::RxFrame::from_proto(*index, *node, info));
                 }
                 SurfaceEvent::State { node, state, x_m, y_m, vx_mps, vy_mps } => {
-                    let k = crate::mobility::Kinematics {
-                        t: state.t,
-                        x_m: *x_m,
-                        y_m: *y_m,
-                        vx_mps: *vx_mps,
-                        vy_mps: *vy_mps,
-                    };
-                    let m = msgs::NodeState::from_proto(*node, state, Some(&k));
+                    let m = msgs::NodeState::from_sample(*node, state, (*x_m, *y_m), (*vx_mps, *vy_mps));
                     if let Some(next) = self.next_state.get_mut(*node as usize) {
                         *next = (*next).max(state.t + self.sc.state_interval);
                     }
@@ -353,15 +346,7 @@ impl Sink for BagWriter {
                     self.push(state.t, Class::State, *node, topic, cdr_bytes(&m));
                 }
                 SurfaceEvent::Stats(s) => {
-                    let m = msgs::ChannelStats {
-                        stamp: s.t.into(),
-                        frames_transmitted: s.frames_transmitted,
-                        frames_decoded: s.frames_decoded,
-                        collisions: s.collisions,
-                        cbr: s.cbr,
-                        blr: s.blr,
-                        lag_s: s.lag_s,
-                    };
+                    let m = msgs::ChannelStats::from(s);
                     self.push(s.t, Class::Stats, 0, self.stats, cdr_bytes(&m));
                 }
                 SurfaceEvent::Input { node, t, input } => self.input(*node, *t, input),

@@ -516,29 +516,14 @@ impl Sink for LiveView {
                     }
                 }
                 SurfaceEvent::State { node, state, x_m, y_m, vx_mps, vy_mps } => {
-                    let k = crate::mobility::Kinematics {
-                        t: state.t,
-                        x_m: *x_m,
-                        y_m: *y_m,
-                        vx_mps: *vx_mps,
-                        vy_mps: *vy_mps,
-                    };
-                    let m = msgs::NodeState::from_proto(*node, state, Some(&k));
+                    let m = msgs::NodeState::from_sample(*node, state, (*x_m, *y_m), (*vx_mps, *vy_mps));
                     if let Some(c) = self.state.get(*node as usize) {
                         c.log_with_meta(&cdr_bytes(&m), PartialMetadata::with_log_time(state.t.as_nanos()));
                         self.messages += 1;
                     }
                 }
                 SurfaceEvent::Stats(s) => {
-                    let m = msgs::ChannelStats {
-                        stamp: s.t.into(),
-                        frames_transmitted: s.frames_transmitted,
-                        frames_decoded: s.frames_decoded,
-                        collisions: s.collisions,
-                        cbr: s.cbr,
-                        blr: s.blr,
-                        lag_s: s.lag_s,
-                    };
+                    let m = msgs::ChannelStats::from(s);
                     self.log(1, s.t, &cdr_bytes(&m));
                 }
                 SurfaceEvent::Input { .. } | SurfaceEvent::Down { .. } => {}

@@ -934,7 +934,34 @@ impl ExternalInput {
     }
 }
 
+impl From<&crate::surface::StatsSample> for ChannelStats {
+    fn from(s: &crate::surface::StatsSample) -> ChannelStats {
+        ChannelStats {
+            stamp: s.t.into(),
+            frames_transmitted: s.frames_transmitted,
+            frames_decoded: s.frames_decoded,
+            collisions: s.collisions,
+            cbr: s.cbr,
+            blr: s.blr,
+            lag_s: s.lag_s,
+        }
+    }
+}
+
 impl NodeState {
+    /// Wire form of a state sample of `node` at position `(x, y)` [m] with velocity
+    /// `(vx, vy)` [m/s] (a [`crate::surface::SurfaceEvent::State`]).
+    pub fn from_sample(node: u32, s: &ProtoState, position_m: (f64, f64), velocity_mps: (f64, f64)) -> NodeState {
+        let k = ProtoKinematics {
+            t: s.t,
+            x_m: position_m.0,
+            y_m: position_m.1,
+            vx_mps: velocity_mps.0,
+            vy_mps: velocity_mps.1,
+        };
+        NodeState::from_proto(node, s, Some(&k))
+    }
+
     /// Wire form of a state sample of `node` at position/velocity `kin`.
     pub fn from_proto(node: u32, s: &ProtoState, kin: Option<&ProtoKinematics>) -> NodeState {
         let (p, v) = match kin {
