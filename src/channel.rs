@@ -15,12 +15,12 @@ use crate::metrics::{Metrics, RxOutcome};
 use crate::mobility::Kinematics;
 use crate::phy::mw_to_dbm;
 use crate::propagation::LinkMemory;
-use crate::protocol::{Downlink, ExternalInput, FrameKind, NodeId, RxInfo, TxRequest, Uplink};
+use crate::protocol::{Downlink, ExternalInput, FrameKind, NodeId, RxInfo, SensedTx, SpsGrant, TxRequest, Uplink};
 use crate::queue::IndexedHeap;
 use crate::rng::{frame_key, link_key, LinkRng};
 use crate::scenario::Scenario;
 use crate::surface::{StatsSample, SurfaceEvent, Tap};
-use crate::time::SimTime;
+use crate::time::{SimDuration, SimTime};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::sync::Arc;
@@ -124,6 +124,11 @@ struct Links {
     los: Vec<bool>,
     /// The reception's state, then its outcome.
     outcome: Vec<RxOutcome>,
+    /// LTE-V2X only: the SINR over the transmission's subchannels (linear; -1 at a
+    /// receiver transmitting in the same subframe), and whether its SCI was decoded, per
+    /// receiver (empty for CSMA frames).
+    sinr: Vec<f64>,
+    sci: Vec<bool>,
 }
 
 #[derive(Debug, Clone)]
@@ -171,6 +176,9 @@ pub struct EngineStats {
     /// Frames that went on air in the same instant (slot) as another frame: nodes that
     /// cannot sense each other's start, the collisions carrier sense cannot prevent.
     pub same_slot_starts: u64,
+    /// LTE-V2X: pairs of transmissions in the same subframe on overlapping subchannels
+    /// (what sensing-based selection exists to avoid).
+    pub resource_overlaps: u64,
 }
 
 /// The air and everything on it.
@@ -226,6 +234,73 @@ pub struct ChannelEngine {
     pub inputs: Vec<(NodeId, SimTime, ExternalInput)>,
     /// The user-facing stream, when enabled.
     surface: Option<Tap>,
+    /// Each vehicle's own CBR meter, for DCC rate policies (None for other policies).
+    dcc: Option<DccMeter>,
+    /// The LTE-V2X sidelink radio (None: CSMA).
+    sps: Option<SpsRadio>,
+}
+
+/// The LTE-V2X sidelink front-end: subframes, subchannels, and their noise.
+#[derive(Debug, Clone, Copy)]
+struct SpsRadio {
+    subchannels: u16,
+    /// Noise power in one subchannel [mW].
+    sub_noise_mw: f64,
+    /// SINR thresholds of the data and of the SCI (linear).
+    th: f64,
+    sci_th: f64,
+}
+
+impl SpsRadio {
+    fn new(sc: &Scenario) -> Option<SpsRadio> {
+        let c = &sc.config;
+        (c.mac.kind == crate::config::MacKind::Cv2xSps).then(|| {
+            let bw_hz = c.mac.sps.rbs_per_subchannel as f64 * 180e3;
+            let noise_dbm = c.phy.noise_density_dbm_hz + c.phy.noise_figure_db + 10.0 * bw_hz.log10();
+            SpsRadio {
+                subchannels: c.mac.sps.subchannels as u16,
+                sub_noise_mw: crate::phy::dbm_to_mw(noise_dbm),
+                th: sc.phy.sinr_threshold_lin,
+                sci_th: crate::phy::dbm_to_mw(c.mac.sps.sci_sinr_threshold_db),
+            }
+        })
+    }
+}
+
+/// Each vehicle's CBR over the DCC windows [k·T_CBR, (k+1)·T_CBR): the same meter as
+/// the CBR metric (`cbr_busy`), reported to the vehicle at each window's end.
+#[derive(Debug)]
+struct DccMeter {
+    interval: SimDuration,
+    /// End of the current window.
+    next: SimTime,
+    /// Busy time in the current window before `since` [ns], per vehicle.
+    acc_ns: Vec<u64>,
+    /// Start of the current busy stretch (clipped to the window), per vehicle.
+    since: Vec<SimTime>,
+}
+
+impl DccMeter {
+    fn new(vehicles: usize, interval: SimDuration) -> DccMeter {
+        DccMeter {
+            interval,
+            next: SimTime::ZERO + interval,
+            acc_ns: vec![0; vehicles],
+            since: vec![SimTime::ZERO; vehicles],
+        }
+    }
+
+    /// The meter of node `j` changed to `busy` at `now` (within the current window).
+    fn on_busy(&mut self, j: usize, now: SimTime, busy: bool) {
+        if j >= self.acc_ns.len() {
+            return;
+        }
+        if busy {
+            self.since[j] = now;
+        } else {
+            self.acc_ns[j] += now.saturating_since(self.since[j]).as_nanos();
+        }
+    }
 }
 
 impl ChannelEngine {
@@ -277,6 +352,8 @@ impl ChannelEngine {
             stats: EngineStats::default(),
             inputs: Vec::new(),
             surface: None,
+            sps: SpsRadio::new(&sc),
+            dcc: sc.rate_policy.needs_cbr().then(|| DccMeter::new(sc.vehicles as usize, sc.dcc_cbr_interval)),
             sc,
         }
     }
@@ -302,19 +379,20 @@ impl ChannelEngine {
         self.air.len()
     }
 
-    /// Whether the medium is busy at a node (carrier sense, own transmission included).
+    /// Whether the medium is busy at a node (carrier sense, own transmission included),
+    /// so that it cannot go on air before the next channel event. Never with LTE-V2X,
+    /// which senses nothing before a transmission: a grant may fall anywhere after it.
     pub fn is_busy(&self, node: NodeId) -> bool {
-        self.radios.get(node as usize).is_some_and(|r| r.busy)
+        self.sps.is_none() && self.radios.get(node as usize).is_some_and(|r| r.busy)
     }
 
     /// The instant of the next channel event, if any.
     pub fn next_event_time(&mut self) -> Option<SimTime> {
         let end = self.ends.peek().map(|Reverse((t, _))| *t);
         let fire = self.fires.peek().map(|(t, _)| t);
-        match (end, fire) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        }
+        // With DCC, the end of each CBR window is a channel event (its reports).
+        let window = self.dcc.as_ref().map(|d| d.next).filter(|&t| t <= self.sc.end);
+        [end, fire, window].into_iter().flatten().min()
     }
 
     /// Events held in the engine's queues (frame ends and countdowns): every one live.
@@ -348,9 +426,16 @@ impl ChannelEngine {
                     self.stats.replaced_requests += 1;
                     self.fires.remove(from);
                 }
-                let remaining = req.backoff_slots;
-                radio.pending = Some(PendingTx { req, remaining, count_start: None, fire_at: None });
-                self.schedule(from, now, true);
+                if let Some(g) = req.sps {
+                    // On air at its subframe, whatever the medium.
+                    let at = crate::sps::subframe_start(g.subframe);
+                    radio.pending = Some(PendingTx { req, remaining: 0, count_start: Some(at), fire_at: Some(at) });
+                    self.fires.set(from, at);
+                } else {
+                    let remaining = req.backoff_slots;
+                    radio.pending = Some(PendingTx { req, remaining, count_start: None, fire_at: None });
+                    self.schedule(from, now, true);
+                }
             }
             Uplink::Input { input, dropped } => {
                 self.metrics.on_input(from, now, &input, dropped);
@@ -462,6 +547,26 @@ impl ChannelEngine {
                 if payload_frame && !self.sc.is_external(from) {
                     return bad("frame.kind", "payload".into(), "payload frames from external vehicles only");
                 }
+                match (&self.sps, req.sps) {
+                    (None, Some(_)) => return bad("sps", "a grant".into(), "none: the MAC is CSMA"),
+                    (Some(_), None) => return bad("sps", "none".into(), "a subframe grant: mac.kind = \"cv2x-sps\""),
+                    (Some(r), Some(g)) => {
+                        if crate::sps::subframe_start(g.subframe) <= self.now {
+                            return bad("sps.subframe", g.subframe.to_string(), "a subframe after the current instant");
+                        }
+                        if g.subchannels == 0 || g.subchannel as u32 + g.subchannels as u32 > r.subchannels as u32 {
+                            return bad(
+                                "sps.subchannel",
+                                format!("{}+{}", g.subchannel, g.subchannels),
+                                "adjacent subchannels inside mac.sps.subchannels",
+                            );
+                        }
+                        if crate::config::SpsConfig::rri_ms(1000.0 / g.rri_ms.max(1) as f64).is_none() {
+                            return bad("sps.rri_ms", g.rri_ms.to_string(), "20, 50 or k·100 ms (k = 1..10)");
+                        }
+                    }
+                    (None, None) => {}
+                }
                 if req.payload.as_ref().is_some_and(|p| p.len() > self.sc.external.max_payload_bytes as usize) {
                     return bad(
                         "payload",
@@ -522,6 +627,9 @@ impl ChannelEngine {
         let slot = self.sc.slot.as_nanos().max(1);
         let r = &mut self.radios[node as usize];
         let Some(p) = r.pending.as_mut() else { return };
+        if p.req.sps.is_some() {
+            return; // a grant is not a countdown
+        }
         if let (Some(start), Some(_)) = (p.count_start, p.fire_at) {
             if now > start {
                 let passed = ((now.0 - start.0) / slot).min(p.remaining as u64) as u32;
@@ -562,6 +670,9 @@ impl ChannelEngine {
             if cbr != self.cbr_busy[j] {
                 self.cbr_busy[j] = cbr;
                 self.metrics.on_busy(j as NodeId, now, cbr);
+                if let Some(d) = &mut self.dcc {
+                    d.on_busy(j, now, cbr);
+                }
             }
             if busy != self.sensed[j] {
                 self.sensed[j] = busy;
@@ -584,6 +695,9 @@ impl ChannelEngine {
         self.now = t;
         if self.surface.is_some() {
             self.surface_stats(t);
+        }
+        if self.dcc.is_some() {
+            self.dcc_reports(t);
         }
         // Every frame end at `t` precedes every start, in frame-id order.
         let mut ended = false;
@@ -609,7 +723,11 @@ impl ChannelEngine {
         }
         if !batch.is_empty() {
             // Popped in (instant, node) order: already sorted and distinct.
-            self.start_frames(&batch, t);
+            if self.sps.is_some() {
+                self.start_subframe(&batch, t);
+            } else {
+                self.start_frames(&batch, t);
+            }
         }
         if let Some(tap) = &mut self.surface {
             for (id, d) in &self.out {
@@ -621,6 +739,28 @@ impl ChannelEngine {
             }
         }
         std::mem::take(&mut self.out)
+    }
+
+    /// Each vehicle's CBR of every DCC window ending at or before `t`, as downlinks of
+    /// the window's end (before anything at `t`: a window holds only what precedes it).
+    fn dcc_reports(&mut self, t: SimTime) {
+        let Some(d) = &mut self.dcc else { return };
+        let w = d.interval.as_nanos().max(1);
+        while d.next <= t && d.next <= self.sc.end {
+            let end = d.next;
+            for j in 0..d.acc_ns.len() {
+                let mut busy = std::mem::take(&mut d.acc_ns[j]);
+                if self.cbr_busy[j] {
+                    busy += end.saturating_since(d.since[j]).as_nanos();
+                    d.since[j] = end;
+                }
+                if !self.down[j] {
+                    let cbr = (busy as f64 / w as f64).min(1.0);
+                    self.out.push((j as NodeId, Downlink::Cbr { t: end, cbr }));
+                }
+            }
+            d.next = end + d.interval;
+        }
     }
 
     /// Collect the user-facing stream ([`crate::surface`]) from now on: deliveries,
@@ -852,6 +992,99 @@ impl ChannelEngine {
         self.update_sensing(t);
     }
 
+    /// Put every LTE-V2X transmission of the subframe starting at `t` on air, and decide
+    /// each reception at once: all of them start and end together. The SINR of a
+    /// transmission over its subchannels counts the others' power on the subchannels they
+    /// share (each spread evenly over its own), plus the noise of its band; a receiver
+    /// transmitting in the subframe receives nothing (half duplex).
+    fn start_subframe(&mut self, batch: &[NodeId], t: SimTime) {
+        let Some(r) = self.sps else { return };
+        self.ensure_positions(t);
+        if batch.len() >= 2 {
+            self.stats.same_slot_starts += batch.len() as u64;
+        }
+        let first_new = self.air.len();
+        for &i in batch {
+            let p = self.radios[i as usize].pending.take().expect("a queued grant has a request");
+            let id = self.next_frame_id;
+            self.next_frame_id += 1;
+            let rad = &mut self.radios[i as usize];
+            let tx_seq = rad.tx_seq;
+            rad.tx_seq += 1;
+            let tx_mw = crate::phy::dbm_to_mw(p.req.tx_power_dbm);
+            let mut links = self.link_pool.pop().unwrap_or_default();
+            self.eval_links(i, tx_seq, tx_mw, t, &mut links);
+            for ((tot, ops), &m) in self.total_mw.iter_mut().zip(self.ops_mw.iter_mut()).zip(&links.mw) {
+                *tot += m;
+                *ops += m;
+            }
+            self.ops_since_resync += 1;
+            self.metrics.on_tx_start(i, &p.req.frame, 0, t);
+            self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
+            self.air.push(OnAir { id, tx: i, req: p.req, start: t, links });
+            self.radios[i as usize].transmitting = Some(id);
+            self.on_air[i as usize] = true;
+            self.ends.push(Reverse((t + crate::sps::SUBFRAME, id)));
+        }
+        let n = self.radios.len();
+        let grants: Vec<SpsGrant> = self.air[first_new..].iter().map(|f| f.req.sps.expect("an SPS frame")).collect();
+        let k = grants.len();
+        for a in 0..k {
+            for gb in &grants[a + 1..] {
+                let ga = grants[a];
+                if crate::sps::overlap(ga.subchannel, ga.subchannels, gb.subchannel, gb.subchannels) > 0 {
+                    self.stats.resource_overlaps += 1;
+                }
+            }
+        }
+        let mut p = vec![0.0; k];
+        for f in &mut self.air[first_new..] {
+            f.links.sinr.clear();
+            f.links.sinr.resize(n, 0.0);
+            f.links.sci.clear();
+            f.links.sci.resize(n, false);
+        }
+        for j in 0..n {
+            for (m, f) in self.air[first_new..].iter().enumerate() {
+                p[m] = f.links.mw[j];
+            }
+            let transmitting = self.on_air[j];
+            for a in 0..k {
+                let f = &mut self.air[first_new + a];
+                if f.tx as usize == j {
+                    continue;
+                }
+                let ga = grants[a];
+                let la = ga.subchannels.max(1) as f64;
+                let noise = la * r.sub_noise_mw;
+                let (mut i_band, mut i_sci) = (0.0, 0.0);
+                for (b, gb) in grants.iter().enumerate() {
+                    if b != a {
+                        let per = p[b] / gb.subchannels.max(1) as f64;
+                        i_band += per
+                            * crate::sps::overlap(ga.subchannel, ga.subchannels, gb.subchannel, gb.subchannels) as f64;
+                        i_sci += per * crate::sps::overlap(ga.subchannel, 1, gb.subchannel, gb.subchannels) as f64;
+                    }
+                }
+                let sinr = p[a] / (noise + i_band);
+                let alone = p[a] / noise < r.th;
+                // A transmitting receiver senses nothing in the subframe: marked -1.
+                f.links.sinr[j] = if transmitting { -1.0 } else { sinr };
+                f.links.sci[j] = !transmitting && (p[a] / la) / (r.sub_noise_mw + i_sci) >= r.sci_th;
+                f.links.outcome[j] = if alone {
+                    RxOutcome::BelowSnr
+                } else if transmitting {
+                    RxOutcome::HalfDuplex
+                } else if sinr >= r.th {
+                    RxOutcome::Decoded
+                } else {
+                    RxOutcome::SinrCollision
+                };
+            }
+        }
+        self.update_sensing(t);
+    }
+
     /// Recompute the summed powers exactly from the frames on air (in air order), and
     /// restart the drift accounting.
     fn resync_totals(&mut self) {
@@ -920,9 +1153,42 @@ impl ChannelEngine {
         // A frame weaker than this could not be decoded even alone: whatever else
         // happened at the receiver, its loss is "below SNR".
         let alone_mw = (th * noise).max(crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm));
-        let Links { mw, distance_m, los, outcome } = &mut f.links;
+        let grant = f.req.sps;
+        let vehicles = self.sc.vehicles as usize;
+        let Links { mw, distance_m, los, outcome, sinr, sci } = &mut f.links;
         for j in 0..mw.len() {
             if j == tx || self.down[j] {
+                continue;
+            }
+            if let (Some(g), Some(r)) = (grant, self.sps) {
+                // Decided when the subframe began. What the radio sensed goes to every
+                // vehicle that could measure it (at most 10 dB under its band's noise).
+                if j < vehicles && sinr[j] >= 0.0 && mw[j] >= 0.1 * g.subchannels as f64 * r.sub_noise_mw {
+                    self.out.push((
+                        j as NodeId,
+                        Downlink::Sensed(SensedTx {
+                            t,
+                            sender: f.tx,
+                            grant: g,
+                            rx_power_dbm: mw_to_dbm(mw[j]),
+                            sci_decoded: sci[j],
+                        }),
+                    ));
+                }
+                if outcome[j] == RxOutcome::Decoded {
+                    self.out.push((
+                        j as NodeId,
+                        Downlink::Rx(RxInfo {
+                            t,
+                            frame: f.req.frame,
+                            rx_power_dbm: mw_to_dbm(mw[j]),
+                            sinr_db: mw_to_dbm(sinr[j]),
+                            distance_m: distance_m[j],
+                            los: los[j],
+                            payload: None,
+                        }),
+                    ));
+                }
                 continue;
             }
             let mut o = outcome[j];

@@ -58,6 +58,28 @@ fn range_err(key: &str, value: impl std::fmt::Display, allowed: impl Into<String
     ConfigError::Range { key: key.to_string(), value: value.to_string(), allowed: allowed.into() }
 }
 
+fn pos(key: &str, v: f64) -> Result<(), ConfigError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(range_err(key, v, "must be a finite number > 0"))
+    }
+}
+fn within(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(range_err(key, v, format!("allowed range is [{lo}, {hi}]")))
+    }
+}
+fn within_u(key: &str, v: u32, lo: u32, hi: u32) -> Result<(), ConfigError> {
+    if v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(range_err(key, v, format!("allowed range is [{lo}, {hi}]")))
+    }
+}
+
 /// The whole scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -84,8 +106,14 @@ pub struct Config {
     pub mac: MacConfig,
     /// RSU relaying.
     pub relay: RelayConfig,
+    /// How vehicles set their beacon rate: `game` (the paper's), `dcc-reactive` or
+    /// `dcc-adaptive` (ETSI TS 102 687), `fixed`. Unset: `game`, or `fixed` with
+    /// `mechanisms.rate_game = false`.
+    pub rate_policy: Option<RatePolicyName>,
     /// Vehicle beacon-rate game.
     pub rate_game: RateGameConfig,
+    /// ETSI decentralized congestion control (the `dcc-*` rate policies).
+    pub dcc: DccConfig,
     /// RSU transmit-power game.
     pub power_game: PowerGameConfig,
     /// What is measured and how.
@@ -328,6 +356,10 @@ pub enum RateChange {
     Redraw,
     /// One new interval after the last beacon (the first version).
     KeepPhase,
+    /// The time left to the next beacon scaled by new interval / old interval: each
+    /// vehicle keeps its phase as a fraction of its interval (for policies that change
+    /// the rate often and by small steps, such as LIMERIC).
+    Rescale,
 }
 
 /// Switches for each mechanism; all on is the paper's adaptive MAC.
@@ -424,10 +456,65 @@ pub struct PropagationConfig {
     pub decorrelation_m: f64,
 }
 
-/// CSMA/CA parameters.
+/// Which MAC the vehicles use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MacKind {
+    /// CSMA/CA (802.11p), with the paper's adaptive mechanisms.
+    Csma,
+    /// LTE-V2X sidelink mode 4: sensing-based semi-persistent scheduling (`[mac.sps]`).
+    Cv2xSps,
+}
+
+/// LTE-V2X mode 4, sensing-based semi-persistent scheduling (TS 36.213 § 14.1.1.6,
+/// TS 36.321 § 5.14.1.1). Time in 1 ms subframes; a 10 MHz channel of 50 resource blocks
+/// (RB) in subchannels. Defaults: TR 37.885's 10 MHz configuration and the values of
+/// LTEV2Vsim/WiLabV2Xsim (Bazzi et al.) where 3GPP leaves a range.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SpsConfig {
+    /// Subchannels in the channel.
+    pub subchannels: u32,
+    /// RBs per subchannel (180 kHz each).
+    pub rbs_per_subchannel: u32,
+    /// RBs of the first subchannel of a transmission taken by its SCI (control).
+    pub sci_rbs: u32,
+    /// Payload bits one RB carries in a subframe at the MCS used (144: QPSK at a code
+    /// rate of about 2/3 on the 108 data resource elements of an RB) [bits].
+    pub bits_per_rb: u32,
+    /// Selection window start T1 after the packet's subframe [ms].
+    pub t1_ms: u32,
+    /// Selection window end T2, at most the reservation interval (and 100) [ms].
+    pub t2_ms: u32,
+    /// Sensing window [ms].
+    pub sensing_window_ms: u32,
+    /// Initial PSSCH-RSRP threshold for excluding resources others reserved (per
+    /// resource element, TS 36.214) [dBm].
+    pub rsrp_threshold_dbm: f64,
+    /// Threshold increase while fewer than `min_candidate_fraction` remain [dB].
+    pub rsrp_step_db: f64,
+    /// Share of the candidates that must remain after exclusion, and the share of the
+    /// lowest-RSSI candidates the choice is made among.
+    pub min_candidate_fraction: f64,
+    /// Probability of keeping the resource when the reselection counter expires.
+    pub p_keep: f64,
+    /// Reselection counter range for a 100 ms (or longer) reservation interval,
+    /// uniform in [min, max]; shorter intervals scale it by 100 ms / interval.
+    pub reselection_min: u32,
+    /// See `reselection_min`.
+    pub reselection_max: u32,
+    /// SINR at which a transmission's SCI (2 RBs, QPSK, low rate) is decoded [dB].
+    pub sci_sinr_threshold_db: f64,
+}
+
+/// CSMA/CA parameters, and the MAC choice.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct MacConfig {
+    /// `csma` (802.11p with the paper's mechanisms) or `cv2x-sps` (LTE-V2X mode 4).
+    pub kind: MacKind,
+    /// LTE-V2X SPS parameters (with `kind = "cv2x-sps"`).
+    pub sps: SpsConfig,
     /// Slot time [µs].
     pub slot_us: f64,
     /// Arbitration inter-frame space: SIFS 32 µs + AIFSN 2 × slot [µs].
@@ -490,6 +577,110 @@ pub struct RateGameConfig {
     pub on_rate_change: RateChange,
 }
 
+/// A vehicle beacon-rate policy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum RatePolicyName {
+    /// The paper's beacon-rate game (`[rate_game]`).
+    Game,
+    /// ETSI TS 102 687 reactive DCC: a state machine over the measured CBR (`[dcc.reactive]`).
+    DccReactive,
+    /// ETSI TS 102 687 adaptive DCC, LIMERIC (`[dcc.adaptive]`).
+    DccAdaptive,
+    /// A fixed rate, `rate_game.initial_rate_hz`.
+    Fixed,
+}
+
+impl RatePolicyName {
+    /// Every policy.
+    pub const ALL: [RatePolicyName; 4] =
+        [RatePolicyName::Game, RatePolicyName::DccReactive, RatePolicyName::DccAdaptive, RatePolicyName::Fixed];
+
+    /// The policy of a name in the scenario file.
+    pub fn parse(name: &str) -> Option<RatePolicyName> {
+        RatePolicyName::ALL.into_iter().find(|p| p.as_str() == name)
+    }
+
+    /// The name in the scenario file.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            RatePolicyName::Game => "game",
+            RatePolicyName::DccReactive => "dcc-reactive",
+            RatePolicyName::DccAdaptive => "dcc-adaptive",
+            RatePolicyName::Fixed => "fixed",
+        }
+    }
+
+    /// Whether the policy needs the CBR each vehicle measures (the channel then sends it).
+    pub fn needs_cbr(self) -> bool {
+        matches!(self, RatePolicyName::DccReactive | RatePolicyName::DccAdaptive)
+    }
+}
+
+/// ETSI decentralized congestion control (TS 102 687 V1.2.1) as beacon-rate policies.
+/// The CBR is each vehicle's own, measured by its radio front-end in the channel with the
+/// ETSI meter (own transmissions, or summed power ≥ `metrics.cbr_threshold_dbm`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DccConfig {
+    /// CBR measurement period T_CBR: the channel reports each vehicle's CBR of every
+    /// such window at its end [ms].
+    pub cbr_interval_ms: f64,
+    /// Lowest beacon rate, whatever DCC permits (CAM generation, EN 302 637-2:
+    /// T_GenCamMax = 1 s) [Hz].
+    pub min_rate_hz: f64,
+    /// Highest beacon rate, whatever DCC permits (CAM generation: T_GenCamMin =
+    /// 100 ms) [Hz].
+    pub max_rate_hz: f64,
+    /// Where the next beacon goes when DCC changes the rate: `rescale` (the time left
+    /// to it scaled by new/old interval, so each vehicle keeps its phase), `redraw`,
+    /// or `keep-phase`.
+    pub on_rate_change: RateChange,
+    /// The reactive state machine.
+    pub reactive: DccReactiveConfig,
+    /// LIMERIC.
+    pub adaptive: DccAdaptiveConfig,
+}
+
+/// Reactive DCC (TS 102 687 V1.2.1 § 5.3, Annex A Table A.2, T_on ≤ 0.5 ms: a default
+/// beacon is 0.42 ms on air). States Relaxed, Active 1…, Restrictive; evaluated every
+/// T_CBR on the mean of the last two CBR measurements; one state up or down at a time.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DccReactiveConfig {
+    /// CBR at which each state above Relaxed begins, increasing, in (0, 1): one fewer
+    /// than `packet_interval_ms`.
+    pub cbr_thresholds: Vec<f64>,
+    /// T_off of each state, Relaxed first: the beacon interval, bounded by
+    /// `dcc.min_rate_hz` and `dcc.max_rate_hz` [ms].
+    pub packet_interval_ms: Vec<f64>,
+}
+
+/// Adaptive DCC, LIMERIC (TS 102 687 V1.2.1 § 5.4, Table 3): every `update_interval_ms`,
+/// δ ← (1 − α)·δ + clamp(β·(CBR_target − CBR), g_minus_max, g_plus_max), δ clamped to
+/// [δ_min, δ_max]; CBR = ½·(previous CBR) + ½·(mean of the last two measurements). The
+/// beacon rate is δ / T_on (T_on the beacon's airtime).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DccAdaptiveConfig {
+    /// α.
+    pub alpha: f64,
+    /// β.
+    pub beta: f64,
+    /// CBR_target.
+    pub cbr_target: f64,
+    /// δ_min, the lowest permitted duty cycle.
+    pub delta_min: f64,
+    /// δ_max, the highest permitted duty cycle.
+    pub delta_max: f64,
+    /// G⁺_max, the largest step up of δ.
+    pub g_plus_max: f64,
+    /// G⁻_max, the largest step down of δ (negative).
+    pub g_minus_max: f64,
+    /// Update interval (2·T_CBR in the standard) [ms].
+    pub update_interval_ms: f64,
+}
+
 /// The RSU power game.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -544,7 +735,9 @@ impl Default for Config {
             propagation: PropagationConfig::default(),
             mac: MacConfig::default(),
             relay: RelayConfig::default(),
+            rate_policy: None,
             rate_game: RateGameConfig::default(),
+            dcc: DccConfig::default(),
             power_game: PowerGameConfig::default(),
             metrics: MetricsConfig::default(),
             external: ExternalConfig::default(),
@@ -639,9 +832,60 @@ impl Default for PropagationConfig {
     }
 }
 
+impl SpsConfig {
+    /// Subchannels a transmission of `bytes` needs: its bits and a 24-bit CRC on the
+    /// data RBs of `L` adjacent subchannels (the SCI takes `sci_rbs` of the first).
+    pub fn subchannels_for(&self, bytes: u32) -> u32 {
+        let bits = bytes as u64 * 8 + 24;
+        let per = self.bits_per_rb.max(1) as u64;
+        let rbs = bits.div_ceil(per) + self.sci_rbs as u64;
+        rbs.div_ceil(self.rbs_per_subchannel.max(1) as u64).max(1) as u32
+    }
+
+    /// The resource reservation interval of a beacon rate, if the rate has one: 20 ms,
+    /// 50 ms, or k·100 ms for k in 1..=10 (TS 36.331 `sl-RestrictResourceReservationPeriod`) [ms].
+    pub fn rri_ms(rate_hz: f64) -> Option<u32> {
+        let ms = 1000.0 / rate_hz;
+        let r = ms.round();
+        let ok =
+            (ms - r).abs() < 1e-9 && (r == 20.0 || r == 50.0 || ((100.0..=1000.0).contains(&r) && r % 100.0 == 0.0));
+        ok.then_some(r as u32)
+    }
+
+    /// The reselection counter range for a reservation interval: [min, max] for 100 ms
+    /// and longer, scaled by 100 ms / interval below (TS 36.321 § 5.14.1.1).
+    pub fn counter_range(&self, rri_ms: u32) -> (u32, u32) {
+        let k = (100 / rri_ms.max(1)).max(1);
+        (self.reselection_min * k, self.reselection_max * k)
+    }
+}
+
+impl Default for SpsConfig {
+    fn default() -> Self {
+        SpsConfig {
+            subchannels: 5,
+            rbs_per_subchannel: 10,
+            sci_rbs: 2,
+            bits_per_rb: 144,
+            t1_ms: 1,
+            t2_ms: 100,
+            sensing_window_ms: 1000,
+            rsrp_threshold_dbm: -110.0,
+            rsrp_step_db: 3.0,
+            min_candidate_fraction: 0.2,
+            p_keep: 0.8,
+            reselection_min: 5,
+            reselection_max: 15,
+            sci_sinr_threshold_db: 0.0,
+        }
+    }
+}
+
 impl Default for MacConfig {
     fn default() -> Self {
         MacConfig {
+            kind: MacKind::Csma,
+            sps: SpsConfig::default(),
             slot_us: 10.0,
             aifs_us: 52.0,
             cw_min_base: 15,
@@ -674,6 +918,43 @@ impl Default for RateGameConfig {
             update_interval_s: 1.0,
             clock: GameClock::PerVehicle,
             on_rate_change: RateChange::Redraw,
+        }
+    }
+}
+
+impl Default for DccConfig {
+    fn default() -> Self {
+        DccConfig {
+            cbr_interval_ms: 100.0,
+            min_rate_hz: 1.0,
+            max_rate_hz: 10.0,
+            on_rate_change: RateChange::Rescale,
+            reactive: DccReactiveConfig::default(),
+            adaptive: DccAdaptiveConfig::default(),
+        }
+    }
+}
+
+impl Default for DccReactiveConfig {
+    fn default() -> Self {
+        DccReactiveConfig {
+            cbr_thresholds: vec![0.30, 0.40, 0.50, 0.65],
+            packet_interval_ms: vec![50.0, 100.0, 200.0, 250.0, 1000.0],
+        }
+    }
+}
+
+impl Default for DccAdaptiveConfig {
+    fn default() -> Self {
+        DccAdaptiveConfig {
+            alpha: 0.016,
+            beta: 0.0012,
+            cbr_target: 0.68,
+            delta_min: 0.0006,
+            delta_max: 0.03,
+            g_plus_max: 0.0005,
+            g_minus_max: -0.00025,
+            update_interval_ms: 200.0,
         }
     }
 }
@@ -716,6 +997,7 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("realistic-80211p", include_str!("../config/realistic-80211p.toml")),
     ("hidden-terminal-stress", include_str!("../config/hidden-terminal-stress.toml")),
     ("baseline", include_str!("../config/baseline.toml")),
+    ("cv2x-sps", include_str!("../config/cv2x-sps.toml")),
     ("first-version", include_str!("../config/first-version.toml")),
     ("external-demo", include_str!("../config/external-demo.toml")),
 ];
@@ -809,29 +1091,142 @@ impl Config {
         None
     }
 
+    /// The vehicles' beacon-rate policy: `rate_policy`, else the game, or a fixed rate
+    /// with `mechanisms.rate_game = false`.
+    pub fn rate_policy(&self) -> RatePolicyName {
+        match self.rate_policy {
+            Some(p) => p,
+            None if self.mechanisms.rate_game => RatePolicyName::Game,
+            None => RatePolicyName::Fixed,
+        }
+    }
+
+    fn validate_sps(&self) -> Result<(), ConfigError> {
+        let s = &self.mac.sps;
+        within_u("mac.sps.subchannels", s.subchannels, 1, 100)?;
+        within_u("mac.sps.rbs_per_subchannel", s.rbs_per_subchannel, 1, 100)?;
+        within_u("mac.sps.sci_rbs", s.sci_rbs, 0, s.rbs_per_subchannel - 1)?;
+        within_u("mac.sps.bits_per_rb", s.bits_per_rb, 1, 10_000)?;
+        within_u("mac.sps.t1_ms", s.t1_ms, 1, 4)?;
+        within_u("mac.sps.t2_ms", s.t2_ms, s.t1_ms.max(20), 100)?;
+        within_u("mac.sps.sensing_window_ms", s.sensing_window_ms, 100, 10_000)?;
+        within("mac.sps.rsrp_threshold_dbm", s.rsrp_threshold_dbm, -150.0, 0.0)?;
+        within("mac.sps.rsrp_step_db", s.rsrp_step_db, 0.1, 30.0)?;
+        within("mac.sps.min_candidate_fraction", s.min_candidate_fraction, 0.01, 1.0)?;
+        within("mac.sps.p_keep", s.p_keep, 0.0, 1.0)?;
+        within_u("mac.sps.reselection_min", s.reselection_min, 1, 1000)?;
+        within_u("mac.sps.reselection_max", s.reselection_max, s.reselection_min, 1000)?;
+        within("mac.sps.sci_sinr_threshold_db", s.sci_sinr_threshold_db, -20.0, 60.0)?;
+        if self.mac.kind != MacKind::Cv2xSps {
+            return Ok(());
+        }
+        let need = s.subchannels_for(self.phy.beacon_bytes);
+        if need > s.subchannels {
+            return Err(range_err(
+                "phy.beacon_bytes",
+                self.phy.beacon_bytes,
+                format!(
+                    "needs {need} subchannels at mac.sps.bits_per_rb = {}, more than mac.sps.subchannels = {}",
+                    s.bits_per_rb, s.subchannels
+                ),
+            ));
+        }
+        let m = &self.mechanisms;
+        for (on, key) in [
+            (m.adaptive_cw, "mechanisms.adaptive_cw"),
+            (m.retransmissions, "mechanisms.retransmissions"),
+            (m.rsu_relaying, "mechanisms.rsu_relaying"),
+            (m.power_game, "mechanisms.power_game"),
+        ] {
+            if on {
+                return Err(range_err(
+                    key,
+                    true,
+                    "a mechanism of the paper's CSMA MAC (contention window, implicit ACKs, RSU relays and their power); with mac.kind = \"cv2x-sps\" set it to false",
+                ));
+            }
+        }
+        if !self.vehicles.external.is_empty() {
+            return Err(range_err(
+                "vehicles.external",
+                format!("{} vehicles", self.vehicles.external.len()),
+                "external stacks' payloads use CSMA access; mac.kind = \"cv2x-sps\" takes emulated vehicles only",
+            ));
+        }
+        let policy = self.rate_policy();
+        if policy.needs_cbr() {
+            return Err(range_err(
+                "rate_policy",
+                format!("{:?}", policy.as_str()),
+                "ETSI DCC gates ITS-G5 (CSMA) access; LTE-V2X's own congestion control is not modelled: use \"game\" or \"fixed\" with mac.kind = \"cv2x-sps\"",
+            ));
+        }
+        let rg = &self.rate_game;
+        let mut rates = vec![("rate_game.initial_rate_hz".to_string(), rg.initial_rate_hz)];
+        if policy == RatePolicyName::Game {
+            rates.extend(rg.rates_hz.iter().enumerate().map(|(i, &r)| (format!("rate_game.rates_hz[{i}]"), r)));
+        }
+        for (key, hz) in rates {
+            if SpsConfig::rri_ms(hz).is_none() {
+                return Err(range_err(
+                    &key,
+                    hz,
+                    "with mac.kind = \"cv2x-sps\" a rate's interval must be a reservation interval: 20 ms, 50 ms or k·100 ms (50, 20, 10, 5, 2.5, 2, …, 1 Hz)",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn validate_dcc(&self) -> Result<(), ConfigError> {
+        let d = &self.dcc;
+        within("dcc.cbr_interval_ms", d.cbr_interval_ms, 1.0, 10_000.0)?;
+        within("dcc.min_rate_hz", d.min_rate_hz, 0.01, 1000.0)?;
+        within("dcc.max_rate_hz", d.max_rate_hz, d.min_rate_hz, 1000.0)?;
+        let r = &d.reactive;
+        if r.packet_interval_ms.is_empty() || r.packet_interval_ms.len() > 32 {
+            return Err(range_err(
+                "dcc.reactive.packet_interval_ms",
+                format!("{} entries", r.packet_interval_ms.len()),
+                "1 to 32 states, Relaxed first",
+            ));
+        }
+        for (i, &ms) in r.packet_interval_ms.iter().enumerate() {
+            within(&format!("dcc.reactive.packet_interval_ms[{i}]"), ms, 1.0, 100_000.0)?;
+        }
+        if r.cbr_thresholds.len() + 1 != r.packet_interval_ms.len() {
+            return Err(range_err(
+                "dcc.reactive.cbr_thresholds",
+                format!("{} entries", r.cbr_thresholds.len()),
+                format!(
+                    "one fewer than dcc.reactive.packet_interval_ms ({} states): the CBR at which each state after Relaxed begins",
+                    r.packet_interval_ms.len()
+                ),
+            ));
+        }
+        let mut prev = 0.0;
+        for (i, &c) in r.cbr_thresholds.iter().enumerate() {
+            let key = format!("dcc.reactive.cbr_thresholds[{i}]");
+            within(&key, c, 0.0, 1.0)?;
+            if c <= prev {
+                return Err(range_err(&key, c, "thresholds increase strictly, each in (0, 1]"));
+            }
+            prev = c;
+        }
+        let a = &d.adaptive;
+        within("dcc.adaptive.alpha", a.alpha, 0.0, 1.0)?;
+        within("dcc.adaptive.beta", a.beta, 0.0, 1.0)?;
+        within("dcc.adaptive.cbr_target", a.cbr_target, 0.0, 1.0)?;
+        within("dcc.adaptive.delta_min", a.delta_min, 1e-6, 1.0)?;
+        within("dcc.adaptive.delta_max", a.delta_max, a.delta_min, 1.0)?;
+        within("dcc.adaptive.g_plus_max", a.g_plus_max, 0.0, 1.0)?;
+        within("dcc.adaptive.g_minus_max", a.g_minus_max, -1.0, 0.0)?;
+        within("dcc.adaptive.update_interval_ms", a.update_interval_ms, d.cbr_interval_ms, 100_000.0)?;
+        Ok(())
+    }
+
     /// Check every value against its allowed range; the first error names the key.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        fn pos(key: &str, v: f64) -> Result<(), ConfigError> {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(range_err(key, v, "must be a finite number > 0"))
-            }
-        }
-        fn within(key: &str, v: f64, lo: f64, hi: f64) -> Result<(), ConfigError> {
-            if v.is_finite() && v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(range_err(key, v, format!("allowed range is [{lo}, {hi}]")))
-            }
-        }
-        fn within_u(key: &str, v: u32, lo: u32, hi: u32) -> Result<(), ConfigError> {
-            if v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(range_err(key, v, format!("allowed range is [{lo}, {hi}]")))
-            }
-        }
         within("duration_s", self.duration_s, 0.001, 1e6)?;
         within("warmup_s", self.warmup_s, 0.0, self.duration_s)?;
         within("metrics.deadline_s", self.metrics.deadline_s, 0.001, 3600.0)?;
@@ -1008,6 +1403,15 @@ impl Config {
         pos("rate_game.n_scale", rg.n_scale)?;
         within("rate_game.exponent", rg.exponent, 0.0, 10.0)?;
         within("rate_game.update_interval_s", rg.update_interval_s, 0.001, 3600.0)?;
+        if !self.mechanisms.rate_game && self.rate_policy.is_some_and(|p| p != RatePolicyName::Fixed) {
+            return Err(range_err(
+                "rate_policy",
+                format!("{:?}", self.rate_policy.map_or("", |p| p.as_str())),
+                "mechanisms.rate_game = false means a fixed rate: drop one of the two, or set rate_policy = \"fixed\"",
+            ));
+        }
+        self.validate_dcc()?;
+        self.validate_sps()?;
 
         let pg = &self.power_game;
         if pg.levels_dbm.is_empty() {

@@ -131,6 +131,10 @@ struct ScenarioArgs {
     /// Override the master seed.
     #[arg(long)]
     seed: Option<u64>,
+    /// Override the vehicles' beacon-rate policy: game, dcc-reactive, dcc-adaptive or
+    /// fixed (sets `rate_policy`, and `mechanisms.rate_game` to match).
+    #[arg(long, value_name = "POLICY", value_parser = ["game", "dcc-reactive", "dcc-adaptive", "fixed"])]
+    rate_policy: Option<String>,
     /// The memory a run may use [GB]; default 80 % of what the host has available. A
     /// run whose estimate is larger is refused before it starts.
     #[arg(long)]
@@ -169,6 +173,11 @@ impl ScenarioArgs {
         }
         if let Some(s) = self.seed {
             c.seed = s;
+        }
+        if let Some(p) = &self.rate_policy {
+            let p = v2x_emu::config::RatePolicyName::parse(p).with_context(|| format!("unknown rate policy `{p}`"))?;
+            c.rate_policy = Some(p);
+            c.mechanisms.rate_game = p != v2x_emu::config::RatePolicyName::Fixed;
         }
         Ok(c)
     }
@@ -251,7 +260,7 @@ struct RunArgs {
     /// Replay a recorded run (the --out directory of a run: its scenario.toml and
     /// external_inputs.jsonl) on the direct transport, and check that the outputs are
     /// the recorded ones.
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["config", "preset", "vehicles", "radius", "duration", "seed"])]
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["config", "preset", "vehicles", "radius", "duration", "seed", "rate_policy"])]
     replay: Option<PathBuf>,
     /// No progress bar and no human summary.
     #[arg(long, short)]

@@ -3,16 +3,18 @@
 //! Pure and deterministic: inputs are [`Downlink`]s and the current [`SimTime`],
 //! outputs are [`Uplink`]s; each machine reports when it next needs to run.
 
-use crate::config::{GameClock, RateChange};
-use crate::games::{FixedRate, PaperRateGame, RatePolicy};
+use crate::config::{GameClock, MacKind, RateChange, RatePolicyName};
+use crate::dcc::{Limeric, ReactiveDcc};
+use crate::games::{PaperRateGame, RatePolicy};
 use crate::mac::{doubled_cw, DensityEstimator};
 use crate::mobility::{Kinematics, Manhattan};
 use crate::protocol::{
-    Downlink, ExternalInput, Frame, FrameKind, NodeId, NodeMachine, NodeState, Payload, Reactivity, Ready,
+    Downlink, ExternalInput, Frame, FrameKind, NodeId, NodeMachine, NodeState, Payload, Reactivity, Ready, SpsGrant,
     TxEndReaction, TxRequest, Uplink,
 };
 use crate::rng::{node_rng, Stream};
 use crate::scenario::Scenario;
+use crate::sps::SpsMac;
 use crate::time::{SimDuration, SimTime};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -90,19 +92,79 @@ pub struct Vehicle {
     next_payload: u32,
     /// A retransmission whose timer fired while a payload was on air.
     retx_due: bool,
+    /// LTE-V2X SPS (with `mac.kind = "cv2x-sps"`): the UE's scheduling state.
+    sps: Option<Box<SpsMac>>,
+    /// The SPS request not on air yet, and its grant.
+    sps_pending: Option<(u64, SpsGrant)>,
 }
 
 #[derive(Debug, Clone)]
 enum RatePolicyKind {
     Game(PaperRateGame),
-    Fixed(FixedRate),
+    Fixed,
+    Reactive(Box<ReactiveDcc>),
+    Adaptive(Box<Limeric>),
 }
 
 impl RatePolicyKind {
-    fn policy(&self) -> &dyn RatePolicy {
+    fn new(sc: &Scenario) -> RatePolicyKind {
+        let d = &sc.config.dcc;
+        match sc.rate_policy {
+            RatePolicyName::Game => RatePolicyKind::Game(PaperRateGame::new(&sc.config.rate_game)),
+            RatePolicyName::Fixed => RatePolicyKind::Fixed,
+            RatePolicyName::DccReactive => {
+                RatePolicyKind::Reactive(Box::new(ReactiveDcc::new(&d.reactive, d.min_rate_hz, d.max_rate_hz)))
+            }
+            RatePolicyName::DccAdaptive => RatePolicyKind::Adaptive(Box::new(Limeric::new(
+                &d.adaptive,
+                sc.phy.airtime,
+                d.min_rate_hz,
+                d.max_rate_hz,
+            ))),
+        }
+    }
+
+    /// The rate at the start [Hz].
+    fn initial_rate_hz(&self, sc: &Scenario) -> f64 {
         match self {
-            RatePolicyKind::Game(g) => g,
-            RatePolicyKind::Fixed(f) => f,
+            RatePolicyKind::Game(_) | RatePolicyKind::Fixed => sc.initial_rate_hz,
+            RatePolicyKind::Reactive(r) => r.rate_hz(),
+            RatePolicyKind::Adaptive(l) => l.rate_hz(),
+        }
+    }
+
+    /// The interval between updates and where each update puts the next beacon.
+    fn clock(&self, sc: &Scenario) -> Option<(SimDuration, RateChange)> {
+        match self {
+            RatePolicyKind::Game(_) => Some((sc.rate_interval, sc.on_rate_change)),
+            RatePolicyKind::Fixed => None,
+            RatePolicyKind::Reactive(_) => Some((sc.dcc_cbr_interval, sc.dcc_on_rate_change)),
+            RatePolicyKind::Adaptive(_) => Some((sc.dcc_adaptive_interval, sc.dcc_on_rate_change)),
+        }
+    }
+
+    /// A CBR measurement of the vehicle's radio (DCC policies only use it).
+    fn observe_cbr(&mut self, cbr: f64) {
+        match self {
+            RatePolicyKind::Reactive(r) => r.observe(cbr),
+            RatePolicyKind::Adaptive(l) => l.observe(cbr),
+            RatePolicyKind::Game(_) | RatePolicyKind::Fixed => {}
+        }
+    }
+
+    /// One update: the rate from now on [Hz].
+    fn update(&mut self, n_est: u32, current_hz: f64) -> f64 {
+        match self {
+            RatePolicyKind::Game(g) => g.choose(n_est, current_hz),
+            RatePolicyKind::Fixed => current_hz,
+            RatePolicyKind::Reactive(r) => {
+                r.update();
+                r.rate_hz()
+            }
+            RatePolicyKind::Adaptive(l) => {
+                l.update();
+                l.rate_hz()
+            }
         }
     }
 }
@@ -129,11 +191,8 @@ impl Vehicle {
                 (Motion::Manhattan(Box::new(m)), k)
             }
         };
-        let policy = if sc.mech.rate_game {
-            RatePolicyKind::Game(PaperRateGame::new(&sc.config.rate_game))
-        } else {
-            RatePolicyKind::Fixed(FixedRate)
-        };
+        let policy = RatePolicyKind::new(&sc);
+        let rate_hz = policy.initial_rate_hz(&sc);
         Vehicle {
             id,
             motion,
@@ -141,7 +200,7 @@ impl Vehicle {
             rng: node_rng(sc.seed, Stream::Mac, id),
             density: DensityEstimator::new(sc.n_est_window, sc.nodes() as usize),
             policy,
-            rate_hz: sc.initial_rate_hz,
+            rate_hz,
             next_gen: SimTime::ZERO,
             last_gen: None,
             next_msg: 0,
@@ -156,6 +215,9 @@ impl Vehicle {
             payload_tx: None,
             next_payload: 0,
             retx_due: false,
+            sps: (sc.config.mac.kind == MacKind::Cv2xSps)
+                .then(|| Box::new(SpsMac::new(&sc.config.mac.sps, sc.config.phy.beacon_bytes, rate_hz))),
+            sps_pending: None,
             sc,
         }
     }
@@ -231,6 +293,7 @@ impl Vehicle {
             backoff_slots,
             cw,
             payload: Some(data.clone()),
+            sps: None,
         }));
         self.payload_tx = Some(PayloadTx { req_id, frame, data, on_air: false });
     }
@@ -270,6 +333,7 @@ impl Vehicle {
             backoff_slots,
             cw,
             payload: None,
+            sps: None,
         }));
         req_id
     }
@@ -300,6 +364,31 @@ impl Vehicle {
         self.out.push_back(Uplink::Generated { msg_id, gen_time: now });
         self.last_gen = Some(now);
         self.next_gen = now + interval(self.rate_hz);
+        if let Some(sps) = self.sps.as_mut() {
+            // A beacon not on air yet is superseded in its own subframe; otherwise the
+            // next reserved one (after a keep-or-reselect draw, or a new selection).
+            let grant = match self.sps_pending {
+                Some((_, g)) => {
+                    self.dropped += 1;
+                    g
+                }
+                None => sps.grant(now, &mut self.rng),
+            };
+            let req_id = self.next_req;
+            self.next_req += 1;
+            self.out.push_back(Uplink::Tx(TxRequest {
+                req_id,
+                frame,
+                tx_power_dbm: self.sc.vehicle_tx_power_dbm,
+                aifs: SimDuration::ZERO,
+                backoff_slots: 0,
+                cw: 0,
+                payload: None,
+                sps: Some(grant),
+            }));
+            self.sps_pending = Some((req_id, grant));
+            return;
+        }
         if self.payload_tx.as_ref().is_some_and(|p| p.on_air) {
             // The radio is sending a payload: the beacon goes right after it.
             if self.queued.replace(frame).is_some() {
@@ -375,12 +464,14 @@ impl Vehicle {
 
     fn state(&self, now: SimTime) -> NodeState {
         let n_est = self.density.count(now);
-        let pending = matches!(self.service, Some(Service { phase: Phase::Pending, .. })) as u32;
+        let pending = matches!(self.service, Some(Service { phase: Phase::Pending, .. })) as u32
+            + self.sps_pending.is_some() as u32;
         // The window of the beacon in service (doubled for a retransmission), else the
         // one a new beacon would use.
         let cw = match self.service {
             Some(Service { cw, phase: Phase::Pending | Phase::OnAir, .. }) => cw,
             Some(Service { cw, phase: Phase::AwaitAck(_), .. }) => doubled_cw(cw, self.sc.cw.cw_max),
+            None if self.sps.is_some() => 0,
             None => self.sc.cw.cw_min(n_est),
         };
         NodeState {
@@ -426,24 +517,33 @@ impl NodeMachine for Vehicle {
         let offset = self.rng.random::<f64>() * interval(self.rate_hz).as_secs_f64();
         self.next_gen = now + SimDuration::from_secs_f64(offset);
         self.next_state = now;
-        self.next_rate_update = match self.policy {
-            RatePolicyKind::Game(_) => Some(match self.sc.game_clock {
+        self.next_rate_update = match (&self.policy, self.policy.clock(&self.sc)) {
+            (RatePolicyKind::Game(_), Some((interval, _))) => Some(match self.sc.game_clock {
                 // Games at phase + k·interval, k >= 1: the first has a full N_est window.
                 GameClock::PerVehicle => {
-                    let phase = self.rng.random::<f64>() * self.sc.rate_interval.as_secs_f64();
-                    now + self.sc.rate_interval + SimDuration::from_secs_f64(phase)
+                    let phase = self.rng.random::<f64>() * interval.as_secs_f64();
+                    now + interval + SimDuration::from_secs_f64(phase)
                 }
-                GameClock::Aligned => now + self.sc.rate_interval,
+                GameClock::Aligned => now + interval,
             }),
-            RatePolicyKind::Fixed(_) => None,
+            // DCC at the ends of the CBR windows (k·interval, k >= 1), after the
+            // measurement of that instant.
+            (_, Some((interval, _))) => Some(now + interval),
+            (_, None) => None,
         };
     }
 
     fn handle_downlink(&mut self, d: &Downlink) {
         match *d {
-            Downlink::TxStarted { req_id, .. } => {
+            Downlink::TxStarted { req_id, t } => {
                 if let Some(s) = self.service.as_mut().filter(|s| s.req_id == req_id) {
                     s.phase = Phase::OnAir;
+                }
+                if self.sps_pending.is_some_and(|(r, _)| r == req_id) {
+                    self.sps_pending = None;
+                    if let Some(sps) = self.sps.as_mut() {
+                        sps.on_own_tx(t.as_nanos() / crate::sps::SUBFRAME.as_nanos());
+                    }
                 }
                 if let Some(p) = self.payload_tx.as_mut().filter(|p| p.req_id == req_id) {
                     p.on_air = true;
@@ -455,6 +555,12 @@ impl NodeMachine for Vehicle {
                     self.on_tx_ended(t);
                 } else if self.payload_tx.as_ref().is_some_and(|p| p.req_id == req_id) {
                     self.on_payload_ended(t);
+                }
+            }
+            Downlink::Cbr { cbr, .. } => self.policy.observe_cbr(cbr),
+            Downlink::Sensed(ref s) => {
+                if let Some(sps) = self.sps.as_mut() {
+                    sps.observe(s);
                 }
             }
             Downlink::Rx(ref rx) => {
@@ -487,10 +593,16 @@ impl NodeMachine for Vehicle {
                 }
             } else if self.next_rate_update.is_some_and(|t| t <= now) {
                 let n = self.density.count(now);
-                let new = self.policy.policy().choose(n, self.rate_hz);
-                if new != self.rate_hz {
+                let old = self.rate_hz;
+                let new = self.policy.update(n, old);
+                let Some((every, rule)) = self.policy.clock(&self.sc) else { break };
+                if new != old {
                     self.rate_hz = new;
-                    match self.sc.on_rate_change {
+                    if let Some(sps) = self.sps.as_mut() {
+                        // A new reservation interval: the next beacon reselects.
+                        sps.set_rate(new);
+                    }
+                    match rule {
                         RateChange::Redraw => {
                             let u = self.rng.random::<f64>();
                             self.next_gen = now + SimDuration::from_secs_f64(u * interval(new).as_secs_f64());
@@ -500,9 +612,13 @@ impl NodeMachine for Vehicle {
                                 self.next_gen = (last + interval(new)).max(now);
                             }
                         }
+                        RateChange::Rescale => {
+                            let left = self.next_gen.saturating_since(now).as_secs_f64();
+                            self.next_gen = now + SimDuration::from_secs_f64(left * old / new);
+                        }
                     }
                 }
-                self.next_rate_update = Some(now + self.sc.rate_interval);
+                self.next_rate_update = Some(now + every);
             } else if self.next_gen <= now {
                 self.generate(now);
             } else if self.ack_deadline().is_some_and(|t| t <= now) {
@@ -650,6 +766,7 @@ impl Rsu {
                 backoff_slots,
                 cw,
                 payload: None,
+                sps: None,
             }));
             self.pending = Some((req_id, (q.frame.origin, q.frame.msg_id)));
             return;
@@ -685,6 +802,8 @@ impl NodeMachine for Rsu {
                     self.on_air = None;
                 }
             }
+            // RSUs run no DCC policy and no SPS (the channel sends them neither).
+            Downlink::Cbr { .. } | Downlink::Sensed(_) => {}
             Downlink::Rx(ref rx) => {
                 self.density.observe(rx.frame.sender, rx.t);
                 if !self.sc.mech.rsu_relaying {

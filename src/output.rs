@@ -1,6 +1,6 @@
 //! Outputs of a run: `summary.json`, the CSVs, and the human summary.
 
-use crate::config::{CarrierSense, GameClock, RateChange, RsuCwMode, Shadowing};
+use crate::config::{CarrierSense, GameClock, RateChange, RatePolicyName, RsuCwMode, Shadowing};
 use crate::driver::RunResult;
 use crate::metrics::{DelayStats, DropCauses, FrameCounts, PairCounts, ReceptionCounts};
 use crate::time::SimDuration;
@@ -39,6 +39,8 @@ pub struct ModelChoices {
     pub game_clock: GameClock,
     /// Beacon phase after a rate change.
     pub on_rate_change: RateChange,
+    /// The vehicles' beacon-rate policy.
+    pub rate_policy: RatePolicyName,
 }
 
 /// The awareness-range BLR and its counts.
@@ -146,6 +148,8 @@ pub struct Summary {
     pub peak_aoi_s: DelayStats,
     /// Frames that went on air in the same slot as another frame [frames].
     pub same_slot_starts: u64,
+    /// LTE-V2X: pairs of transmissions sharing a subframe and a subchannel [pairs].
+    pub resource_overlaps: u64,
     /// Uplinks refused by the channel.
     pub rejected_uplinks: u64,
     /// Nodes lost during the run and when (ros2 transport, node processes that stopped).
@@ -191,6 +195,7 @@ impl Summary {
                 reack_duplicates: c.relay.reack_duplicates,
                 game_clock: c.rate_game.clock,
                 on_rate_change: c.rate_game.on_rate_change,
+                rate_policy: c.rate_policy(),
             },
             blr: m.blr(),
             awareness: Awareness {
@@ -217,6 +222,7 @@ impl Summary {
             inter_packet_gap_s: m.ipg_stats(),
             peak_aoi_s: m.peak_aoi_stats(),
             same_slot_starts: r.stats.same_slot_starts,
+            resource_overlaps: r.stats.resource_overlaps,
             rejected_uplinks: r.stats.rejected_uplinks,
             lost_nodes: r
                 .lost_nodes

@@ -119,6 +119,41 @@ pub struct TxRequest {
     pub cw: u32,
     /// The bytes of a `Payload` frame (None for beacons and relays).
     pub payload: Option<Payload>,
+    /// LTE-V2X SPS: the resource to transmit on (then `aifs`, `backoff_slots` and `cw`
+    /// are 0 and unused); None for CSMA access.
+    pub sps: Option<SpsGrant>,
+}
+
+/// An LTE-V2X sidelink resource: one subframe, adjacent subchannels, and the
+/// reservation the transmission's SCI announces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SpsGrant {
+    /// Subframe index: the transmission occupies [subframe, subframe + 1) ms.
+    pub subframe: u64,
+    /// First subchannel.
+    pub subchannel: u16,
+    /// Number of adjacent subchannels.
+    pub subchannels: u16,
+    /// Reservation interval the SCI announces (the same resource again after it) [ms].
+    pub rri_ms: u16,
+}
+
+/// An LTE-V2X transmission of another node as this node's radio sensed it (sent to
+/// vehicles with `mac.kind = "cv2x-sps"`, for every transmission received at or above
+/// the sensing floor, decoded or not).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensedTx {
+    /// End of the subframe.
+    pub t: SimTime,
+    /// The transmitter.
+    pub sender: NodeId,
+    /// Its resource and announced reservation, as its SCI gives them (known to the
+    /// receiver only if `sci_decoded`; the energy is measured either way).
+    pub grant: SpsGrant,
+    /// Received power over the transmission's subchannels [dBm].
+    pub rx_power_dbm: f64,
+    /// Whether the SCI was decoded (its SINR on the first subchannel ≥ the SCI threshold).
+    pub sci_decoded: bool,
 }
 
 /// The node's reported state, for `/v2x/<node>/state` and the time series.
@@ -190,6 +225,28 @@ pub enum Downlink {
     },
     /// A frame was decoded; only decoded frames are delivered.
     Rx(RxInfo),
+    /// The channel busy ratio this node's radio measured over the CBR window that ends
+    /// at `t` (ETSI meter: own transmission, or summed power ≥ the CBR threshold); sent
+    /// to vehicles only, and only when their rate policy is a DCC one.
+    Cbr {
+        /// End of the window.
+        t: SimTime,
+        /// Busy fraction of the window, in [0, 1].
+        cbr: f64,
+    },
+    /// An LTE-V2X transmission this node's radio sensed (SPS vehicles only).
+    Sensed(SensedTx),
+}
+
+impl Downlink {
+    /// The instant the downlink carries.
+    pub fn time(&self) -> SimTime {
+        match self {
+            Downlink::TxStarted { t, .. } | Downlink::TxEnded { t, .. } | Downlink::Cbr { t, .. } => *t,
+            Downlink::Rx(r) => r.t,
+            Downlink::Sensed(s) => s.t,
+        }
+    }
 }
 
 /// A decoded frame at a receiver.

@@ -1,6 +1,6 @@
 //! A validated scenario: the config turned into the typed parameters the model uses.
 
-use crate::config::{Config, ConfigError, GameClock, Mechanisms, MobilityModel, RateChange, RsuCwMode};
+use crate::config::{Config, ConfigError, GameClock, Mechanisms, MobilityModel, RateChange, RatePolicyName, RsuCwMode};
 use crate::games::PowerGame;
 use crate::mac::CwRule;
 use crate::mobility::{Grid, ManhattanParams};
@@ -95,6 +95,15 @@ pub struct Scenario {
     pub game_clock: GameClock,
     /// Where the next beacon goes after a rate change.
     pub on_rate_change: RateChange,
+    /// The vehicles' beacon-rate policy.
+    pub rate_policy: RatePolicyName,
+    /// The DCC CBR window T_CBR: the channel reports each vehicle's CBR at every
+    /// multiple of it when the policy is a DCC one.
+    pub dcc_cbr_interval: SimDuration,
+    /// LIMERIC's update interval.
+    pub dcc_adaptive_interval: SimDuration,
+    /// Where the next beacon goes after DCC changes the rate.
+    pub dcc_on_rate_change: RateChange,
     /// Power game.
     pub power_game: PowerGame,
     /// Initial RSU power [dBm].
@@ -192,6 +201,10 @@ impl Scenario {
             rate_interval: SimDuration::from_secs_f64(c.rate_game.update_interval_s),
             game_clock: c.rate_game.clock,
             on_rate_change: c.rate_game.on_rate_change,
+            rate_policy: c.rate_policy(),
+            dcc_cbr_interval: ms(c.dcc.cbr_interval_ms),
+            dcc_adaptive_interval: ms(c.dcc.adaptive.update_interval_ms),
+            dcc_on_rate_change: c.dcc.on_rate_change,
             power_game: PowerGame::new(&c.power_game),
             rsu_initial_power_dbm: if c.mechanisms.power_game {
                 c.power_game.initial_power_dbm

@@ -19,7 +19,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
 /// The variants a sweep can compare: the paper's adaptive MAC, the 802.11p baseline,
-/// each mechanism switched off in turn, and each revised model decision put back to
+/// each mechanism switched off in turn, the adaptive MAC with ETSI DCC (reactive or
+/// adaptive) setting the beacon rate instead of the game, LTE-V2X mode 4 (`cv2x-sps`), and each revised model decision put back to
 /// the first version's (one at a time, and all four: `first-version`), plus the
 /// correlated channel.
 pub const VARIANTS: &[&str] = &[
@@ -30,6 +31,9 @@ pub const VARIANTS: &[&str] = &[
     "no-rsu-relaying",
     "no-rate-game",
     "no-power-game",
+    "dcc-reactive",
+    "dcc-adaptive",
+    "cv2x-sps",
     "energy-cs",
     "fixed-rsu-cw",
     "no-reack",
@@ -192,7 +196,7 @@ impl Point {
 /// Set the mechanisms (and for the baseline, CW and rate; for the decision variants,
 /// the decision) of a variant on top of the base scenario.
 pub fn apply_variant(c: &mut Config, variant: &str) {
-    use crate::config::{CarrierSense, GameClock, RateChange, RsuCwMode, Shadowing};
+    use crate::config::{CarrierSense, GameClock, MacKind, RateChange, RatePolicyName, RsuCwMode, Shadowing};
     let all = Mechanisms::default();
     let energy_cs = |c: &mut Config| c.phy.carrier_sense = CarrierSense::Energy;
     let fixed_rsu_cw = |c: &mut Config| {
@@ -218,6 +222,14 @@ pub fn apply_variant(c: &mut Config, variant: &str) {
         "correlated-channel" => c.propagation.shadowing = Shadowing::Correlated,
         _ => {}
     }
+    c.rate_policy = match variant {
+        "dcc-reactive" => Some(RatePolicyName::DccReactive),
+        "dcc-adaptive" => Some(RatePolicyName::DccAdaptive),
+        // A fixed rate, whatever the base scenario's policy.
+        "baseline" | "no-rate-game" | "cv2x-sps" => None,
+        // Every other variant keeps the base scenario's policy.
+        _ => c.rate_policy,
+    };
     c.mechanisms = match variant {
         "baseline" => {
             c.mac.cw_min_base = 15;
@@ -229,8 +241,17 @@ pub fn apply_variant(c: &mut Config, variant: &str) {
         "no-rsu-relaying" => Mechanisms { rsu_relaying: false, ..all },
         "no-rate-game" => Mechanisms { rate_game: false, ..all },
         "no-power-game" => Mechanisms { power_game: false, ..all },
+        // LTE-V2X mode 4 at the baseline's fixed 10 Hz: none of the CSMA mechanisms.
+        "cv2x-sps" => {
+            c.mac.kind = MacKind::Cv2xSps;
+            c.rate_game.initial_rate_hz = 10.0;
+            Mechanisms::NONE
+        }
         _ => all,
     };
+    if variant != "cv2x-sps" {
+        c.mac.kind = MacKind::Csma;
+    }
 }
 
 /// The digest of a point's complete scenario and the model version that ran it: two
@@ -816,24 +837,7 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
     // baseline at each radius.
     let shown: Vec<&str> =
         [main_variant, "baseline"].into_iter().filter(|v| sw.variants.iter().any(|x| x == v)).collect();
-    for (file, path, ylabel, scale, title) in [
-        ("cbr_vs_vehicles", "/cbr_mean", "channel busy ratio", 1.0, "Channel busy ratio (-85 dBm) vs vehicles"),
-        ("beacon_rate_vs_vehicles", "/mean_beacon_rate_hz", "beacon rate [Hz]", 1.0, "Mean beacon rate vs vehicles"),
-        (
-            "rsu_power_vs_vehicles",
-            "/mean_rsu_power_dbm",
-            "RSU tx power [dBm]",
-            1.0,
-            "Mean RSU transmit power vs vehicles",
-        ),
-        (
-            "delay_p85_vs_vehicles",
-            "/delay_s/p85",
-            "85th percentile delay [ms]",
-            1e3,
-            "85th percentile delay vs vehicles",
-        ),
-    ] {
+    for &(file, path, ylabel, scale, title) in PER_VEHICLE_METRICS {
         let mut series = Vec::new();
         for (j, variant) in shown.iter().enumerate() {
             for (i, &r) in radii.iter().enumerate() {
@@ -865,8 +869,66 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
         )?;
         names.push(file.into());
     }
+
+    // The systems compared on the same trajectories (the paper's MAC, plain 802.11p,
+    // ETSI DCC, C-V2X): CBR, beacon rate and p85 delay per radius, one line each.
+    let compared: Vec<(usize, &str)> = sw
+        .variants
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| SYSTEMS.contains(&v.as_str()))
+        .map(|(i, v)| (i, v.as_str()))
+        .collect();
+    if compared.len() > 2 {
+        for &r in &radii {
+            for &(file, path, ylabel, scale, title) in PER_VEHICLE_METRICS {
+                if path == "/mean_rsu_power_dbm" {
+                    continue;
+                }
+                let series: Vec<Series> = compared
+                    .iter()
+                    .map(|&(i, variant)| Series {
+                        name: variant.to_string(),
+                        points: vehicles
+                            .iter()
+                            .filter_map(|&v| metric(r, v, variant, path).map(|(m, h)| (v as f64, m * scale, h * scale)))
+                            .collect(),
+                        color: palette(i),
+                        markers: true,
+                    })
+                    .collect();
+                let name = format!("systems_{file}_{r}m");
+                render(
+                    &Chart {
+                        title: format!("{title}, radius {r} m"),
+                        x_label: "vehicles".into(),
+                        y_label: ylabel.into(),
+                        x_range: xr,
+                        y_range: (0.0, ymax(&series, 0.1)),
+                        series,
+                        hlines: vec![],
+                        vlines: vec![],
+                        legend_upper_left: true,
+                    },
+                    &dir.join(&name),
+                )?;
+                names.push(name);
+            }
+        }
+    }
     Ok(names)
 }
+
+/// The variants that are whole systems rather than ablations, compared side by side.
+const SYSTEMS: &[&str] = &["adaptive", "baseline", "dcc-reactive", "dcc-adaptive", "cv2x-sps"];
+
+/// Per-vehicle-count charts: file, summary path, y label, scale, title.
+const PER_VEHICLE_METRICS: &[(&str, &str, &str, f64, &str)] = &[
+    ("cbr_vs_vehicles", "/cbr_mean", "channel busy ratio", 1.0, "Channel busy ratio (-85 dBm) vs vehicles"),
+    ("beacon_rate_vs_vehicles", "/mean_beacon_rate_hz", "beacon rate [Hz]", 1.0, "Mean beacon rate vs vehicles"),
+    ("rsu_power_vs_vehicles", "/mean_rsu_power_dbm", "RSU tx power [dBm]", 1.0, "Mean RSU transmit power vs vehicles"),
+    ("delay_p85_vs_vehicles", "/delay_s/p85", "85th percentile delay [ms]", 1e3, "85th percentile delay vs vehicles"),
+];
 
 #[cfg(test)]
 mod tests {

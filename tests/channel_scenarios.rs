@@ -90,6 +90,7 @@ impl Harness {
             backoff_slots,
             cw: backoff_slots.max(15),
             payload: None,
+            sps: None,
         };
         self.ch.handle_uplink(node, Uplink::Tx(req)).unwrap();
         req_id
@@ -243,6 +244,7 @@ fn two_frames_starting_in_the_same_slot_collide() {
             backoff_slots: 4,
             cw: 15,
             payload: None,
+            sps: None,
         };
         req.frame.sender = 2;
         Uplink::Tx(req)
@@ -465,6 +467,7 @@ fn unknown_node_and_out_of_range_fields_are_refused() {
         backoff_slots: 3,
         cw: 15,
         payload: None,
+        sps: None,
     };
     let e = ch.handle_uplink(0, Uplink::Tx(req.clone())).unwrap_err();
     assert!(e.to_string().contains("frame.sender"), "{e}");

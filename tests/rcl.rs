@@ -429,7 +429,7 @@ fn colcon_generated_types_import() {
     let o = python(&st, 44, "tests/rcl/observer.py", &["--help".to_string()]).output().unwrap();
     ok(&o, "importing rclpy and v2x_msgs");
     let code = "import v2x_msgs.msg as m, nav_msgs.msg as n\n\
-                for t in ['Frame','RxFrame','RxFrames','TxEvent','Downlink','Kinematics','TxRequest','Generated','NodeState','Uplink','Scenario','Membership','Heartbeat','ChannelStats','Payload','ExternalInput']:\n\
+                for t in ['Frame','RxFrame','RxFrames','TxEvent','CbrSample','Downlink','Kinematics','TxRequest','Generated','NodeState','Uplink','Scenario','Membership','Heartbeat','ChannelStats','Payload','ExternalInput']:\n\
                 \x20   getattr(m, t)()\n\
                 assert m.Frame.KIND_PAYLOAD == 2 and hasattr(m.RxFrame(), 'payload')\n\
                 n.Odometry(); print('ok')";

@@ -98,6 +98,40 @@ fn ros2_equals_direct_for_the_realistic_radio_and_the_stress_preset() {
 }
 
 #[test]
+fn ros2_equals_direct_with_etsi_dcc_rate_policies() {
+    // The channel sends each vehicle its CBR at every window's end (v2x_msgs/CbrSample
+    // in the step); the vehicles' DCC updates act on it at the same instants. 4000-byte
+    // beacons (5.4 ms on air) load the channel enough for both policies to change rates
+    // often: the reactive machine between Active 1 and 2, LIMERIC towards 5 Hz.
+    let d = tempfile::tempdir().unwrap();
+    let cfg = d.path().join("dcc.toml");
+    std::fs::write(&cfg, "duration_s = 5.0\n[vehicles]\ncount = 12\n[phy]\nbeacon_bytes = 4000\n").unwrap();
+    let cfg = cfg.to_str().unwrap();
+    for (policy, seed) in [("dcc-reactive", "21"), ("dcc-adaptive", "22")] {
+        assert_identical(&["--config", cfg, "--seed", seed, "--rate-policy", policy], 160);
+        let x = d.path().join(policy);
+        assert!(run("direct", &x, &["--config", cfg, "--seed", seed, "--rate-policy", policy], 160).status.success());
+        let rate = summary(&x)["mean_beacon_rate_hz"].as_f64().unwrap();
+        assert!(rate < 9.0, "{policy} lowered the rate: {rate} Hz");
+        assert_eq!(summary(&x)["model"]["rate_policy"], policy);
+    }
+}
+
+#[test]
+fn ros2_equals_direct_with_lte_v2x_sps() {
+    // Grants in TxRequest.sps, sensing reports (v2x_msgs/SensedTx) in the steps, and the
+    // subframe receptions in the channel: the same science on both transports, with the
+    // game switching the reservation interval too.
+    assert_identical(&["--preset", "cv2x-sps", "--vehicles", "12", "--duration", "5", "--seed", "31"], 161);
+    let d = tempfile::tempdir().unwrap();
+    let cfg = d.path().join("sps-game.toml");
+    let text = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("config/cv2x-sps.toml")).unwrap();
+    let text = text.replace("rate_game = false", "rate_game = true");
+    std::fs::write(&cfg, text.replace("initial_rate_hz = 10.0", "initial_rate_hz = 10.0\nn_scale = 2.0")).unwrap();
+    assert_identical(&["--config", cfg.to_str().unwrap(), "--vehicles", "12", "--duration", "5", "--seed", "32"], 161);
+}
+
+#[test]
 fn lost_answers_are_recovered_and_change_nothing() {
     // Every node loses the first copy of every 50th answer; the channel sends the step
     // again and the node answers again. Same science, and the resends are counted.

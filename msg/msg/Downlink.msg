@@ -19,3 +19,7 @@ builtin_interfaces/Time stamp
 TxEvent[] tx_events
 # Frames the node decoded since its previous step.
 RxFrame[] rx
+# The vehicle's CBR measurements since its previous step (DCC rate policies only).
+CbrSample[] cbr
+# LTE-V2X transmissions the vehicle's radio sensed since its previous step (SPS only).
+SensedTx[] sensed

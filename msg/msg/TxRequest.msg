@@ -15,3 +15,6 @@ uint32 backoff_slots
 uint32 cw
 # The bytes of a KIND_PAYLOAD frame (empty otherwise).
 uint8[] payload
+# LTE-V2X (mac.kind = "cv2x-sps"): exactly one grant, the resource to transmit on (then
+# aifs_ns, backoff_slots and cw are 0); empty for CSMA access.
+SpsGrant[] sps

@@ -215,7 +215,7 @@ impl DirectNetwork {
                     matches!(r.on_tx_end, TxEndReaction::Step | TxEndReaction::StepIfDeliveries)
                 }
                 Downlink::Rx(rx) => r.reactive.reacts_to(rx.frame.kind),
-                Downlink::TxStarted { .. } => false,
+                Downlink::TxStarted { .. } | Downlink::Cbr { .. } | Downlink::Sensed(_) => false,
             };
             answer |= a;
             idle_answer |= a && !self.channel.is_busy(*id);

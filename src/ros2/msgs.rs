@@ -9,7 +9,8 @@
 
 use crate::mobility::Kinematics as ProtoKinematics;
 use crate::protocol::{
-    ExternalInput as ProtoInput, Frame as ProtoFrame, FrameKind, NodeState as ProtoState, RxInfo, TxRequest as ProtoTx,
+    ExternalInput as ProtoInput, Frame as ProtoFrame, FrameKind, NodeState as ProtoState, RxInfo,
+    SpsGrant as ProtoGrant, TxRequest as ProtoTx,
 };
 use crate::time::{SimDuration, SimTime};
 use ros2_client::Message;
@@ -380,6 +381,22 @@ ros_msg! {
         tx_events: Vec<TxEvent>,
         /// Decoded frames since the last step.
         rx: Vec<RxFrame>,
+        /// CBR measurements since the last step (DCC rate policies only).
+        cbr: Vec<CbrSample>,
+        /// LTE-V2X transmissions sensed since the last step (SPS only).
+        sensed: Vec<SensedTx>,
+    }
+}
+
+ros_msg! {
+    /// A vehicle's CBR over one DCC window, delivered at the window's end.
+    CbrSample = "v2x_msgs" / "CbrSample" {
+        /// Per-receiver delivery index (shared with `TxEvent.index`, `RxFrame.index`).
+        index: u64,
+        /// End of the window.
+        stamp: Time,
+        /// Busy fraction of the window, in [0, 1].
+        cbr: f64,
     }
 }
 
@@ -412,6 +429,40 @@ ros_msg! {
         cw: u32,
         /// The bytes of a payload frame (empty otherwise).
         payload: Vec<u8>,
+        /// LTE-V2X: exactly one grant (empty for CSMA access).
+        sps: Vec<SpsGrant>,
+    }
+}
+
+ros_msg! {
+    /// An LTE-V2X sidelink resource and the reservation its SCI announces.
+    SpsGrant = "v2x_msgs" / "SpsGrant" {
+        /// Subframe index ([subframe, subframe + 1) ms).
+        subframe: u64,
+        /// First subchannel.
+        subchannel: u16,
+        /// Adjacent subchannels.
+        subchannels: u16,
+        /// Announced reservation interval [ms].
+        rri_ms: u16,
+    }
+}
+
+ros_msg! {
+    /// An LTE-V2X transmission a vehicle's radio sensed.
+    SensedTx = "v2x_msgs" / "SensedTx" {
+        /// Per-receiver delivery index.
+        index: u64,
+        /// End of the subframe.
+        stamp: Time,
+        /// The transmitter.
+        sender: u32,
+        /// Its resource and reservation.
+        grant: SpsGrant,
+        /// Received power [dBm].
+        rx_power_dbm: f64,
+        /// Whether the SCI was decoded.
+        sci_decoded: bool,
     }
 }
 
@@ -710,6 +761,9 @@ pub fn all_specs() -> Vec<MsgSpec> {
         RxFrame::spec(),
         RxFrames::spec(),
         TxEvent::spec(),
+        CbrSample::spec(),
+        SpsGrant::spec(),
+        SensedTx::spec(),
         Downlink::spec(),
         Kinematics::spec(),
         TxRequest::spec(),
@@ -879,6 +933,7 @@ impl TxRequest {
             backoff_slots: r.backoff_slots,
             cw: r.cw,
             payload: r.payload.as_deref().map(<[u8]>::to_vec).unwrap_or_default(),
+            sps: r.sps.iter().map(SpsGrant::from).collect(),
         }
     }
     /// Protocol form (ranges are checked by the channel engine).
@@ -891,7 +946,38 @@ impl TxRequest {
             backoff_slots: self.backoff_slots,
             cw: self.cw,
             payload: (self.frame.kind == 2).then(|| self.payload.as_slice().into()),
+            sps: match self.sps.as_slice() {
+                [] => None,
+                [g] => Some(g.into()),
+                more => return Err(bad("v2x_msgs/TxRequest", "sps", format!("{} grants", more.len()), "at most one")),
+            },
         })
+    }
+}
+
+impl SensedTx {
+    /// Protocol form, checked: a finite power, a grant inside the channel's limits.
+    pub fn to_proto(&self) -> Result<crate::protocol::SensedTx, Malformed> {
+        const M: &str = "v2x_msgs/SensedTx";
+        Ok(crate::protocol::SensedTx {
+            t: self.stamp.to_sim(M, "stamp")?,
+            sender: self.sender,
+            grant: (&self.grant).into(),
+            rx_power_dbm: finite(M, "rx_power_dbm", self.rx_power_dbm)?,
+            sci_decoded: self.sci_decoded,
+        })
+    }
+}
+
+impl From<&ProtoGrant> for SpsGrant {
+    fn from(g: &ProtoGrant) -> SpsGrant {
+        SpsGrant { subframe: g.subframe, subchannel: g.subchannel, subchannels: g.subchannels, rri_ms: g.rri_ms }
+    }
+}
+
+impl From<&SpsGrant> for ProtoGrant {
+    fn from(g: &SpsGrant) -> ProtoGrant {
+        ProtoGrant { subframe: g.subframe, subchannel: g.subchannel, subchannels: g.subchannels, rri_ms: g.rri_ms }
     }
 }
 

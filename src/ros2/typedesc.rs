@@ -12,7 +12,8 @@ use sha2::{Digest, Sha256};
 use std::fmt::Write as _;
 
 /// The `.msg` files of `v2x_msgs`, by type name.
-const V2X_MSG_FILES: [(&str, &str); 16] = [
+const V2X_MSG_FILES: [(&str, &str); 19] = [
+    ("CbrSample", include_str!("../../msg/msg/CbrSample.msg")),
     ("ChannelStats", include_str!("../../msg/msg/ChannelStats.msg")),
     ("Downlink", include_str!("../../msg/msg/Downlink.msg")),
     ("ExternalInput", include_str!("../../msg/msg/ExternalInput.msg")),
@@ -26,6 +27,8 @@ const V2X_MSG_FILES: [(&str, &str); 16] = [
     ("RxFrame", include_str!("../../msg/msg/RxFrame.msg")),
     ("RxFrames", include_str!("../../msg/msg/RxFrames.msg")),
     ("Scenario", include_str!("../../msg/msg/Scenario.msg")),
+    ("SensedTx", include_str!("../../msg/msg/SensedTx.msg")),
+    ("SpsGrant", include_str!("../../msg/msg/SpsGrant.msg")),
     ("TxEvent", include_str!("../../msg/msg/TxEvent.msg")),
     ("TxRequest", include_str!("../../msg/msg/TxRequest.msg")),
     ("Uplink", include_str!("../../msg/msg/Uplink.msg")),

@@ -43,6 +43,8 @@ struct Slot {
     next_index: u64,
     tx_events: Vec<msgs::TxEvent>,
     rx: Vec<msgs::RxFrame>,
+    cbr: Vec<msgs::CbrSample>,
+    sensed: Vec<msgs::SensedTx>,
     answer: Option<msgs::Uplink>,
     /// Delivery index from which frames have not been shown on `/v2x/<node>/rx`.
     shown_from: u64,
@@ -138,6 +140,8 @@ impl ChannelSide {
                 seq: 0,
                 next_index: 0,
                 tx_events: Vec::new(),
+                cbr: Vec::new(),
+                sensed: Vec::new(),
                 rx: Vec::new(),
                 answer: None,
                 shown_from: 0,
@@ -490,6 +494,23 @@ impl ChannelSide {
                         }
                         step
                     }
+                    // A DCC vehicle acts on its CBR at its own (active) update timer.
+                    Downlink::Cbr { t, cbr } => {
+                        s.cbr.push(msgs::CbrSample { index, stamp: (*t).into(), cbr: *cbr });
+                        false
+                    }
+                    // An SPS vehicle uses what it sensed when it next selects a resource.
+                    Downlink::Sensed(x) => {
+                        s.sensed.push(msgs::SensedTx {
+                            index,
+                            stamp: x.t.into(),
+                            sender: x.sender,
+                            grant: (&x.grant).into(),
+                            rx_power_dbm: x.rx_power_dbm,
+                            sci_decoded: x.sci_decoded,
+                        });
+                        false
+                    }
                     Downlink::Rx(r) => {
                         let f = &r.frame;
                         if f.kind == FrameKind::Relay && f.origin == *id {
@@ -590,7 +611,14 @@ impl ChannelSide {
                 let forged = match forge {
                     Some((n, at)) if n == id && t >= at => {
                         forge = None;
-                        Some(msgs::Downlink { seq: msg.seq + 1, tx_events: vec![], rx: vec![], ..msg.clone() })
+                        Some(msgs::Downlink {
+                            seq: msg.seq + 1,
+                            tx_events: vec![],
+                            rx: vec![],
+                            cbr: vec![],
+                            sensed: vec![],
+                            ..msg.clone()
+                        })
                     }
                     _ => None,
                 };
@@ -858,6 +886,8 @@ impl ChannelSide {
             stamp: t.into(),
             tx_events: std::mem::take(&mut s.tx_events),
             rx: std::mem::take(&mut s.rx),
+            cbr: std::mem::take(&mut s.cbr),
+            sensed: std::mem::take(&mut s.sensed),
         };
         s.last_downlink = Some(m.clone());
         m

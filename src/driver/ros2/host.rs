@@ -404,7 +404,14 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
         }
         // Every item carries the next delivery index, without a gap: a step that does
         // not continue the node's deliveries exactly is not the channel's.
-        let mut idx: Vec<u64> = d.tx_events.iter().map(|e| e.index).chain(d.rx.iter().map(|r| r.index)).collect();
+        let mut idx: Vec<u64> = d
+            .tx_events
+            .iter()
+            .map(|e| e.index)
+            .chain(d.rx.iter().map(|r| r.index))
+            .chain(d.cbr.iter().map(|c| c.index))
+            .chain(d.sensed.iter().map(|c| c.index))
+            .collect();
         idx.sort_unstable();
         if idx.iter().enumerate().any(|(k, &i)| i != next_index + k as u64) {
             forged += 1;
@@ -435,6 +442,22 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
             };
             items.insert(e.index, dl);
         }
+        for c in &d.cbr {
+            match c.stamp.to_sim("v2x_msgs/CbrSample", "stamp") {
+                Ok(ct) if c.cbr.is_finite() && (0.0..=1.0).contains(&c.cbr) => {
+                    items.insert(c.index, Downlink::Cbr { t: ct, cbr: c.cbr });
+                }
+                _ => tracing::warn!(node = id, "CBR sample dropped: cbr = {} (allowed [0, 1])", c.cbr),
+            }
+        }
+        for x in &d.sensed {
+            match x.to_proto() {
+                Ok(s) => {
+                    items.insert(x.index, Downlink::Sensed(s));
+                }
+                Err(e) => tracing::warn!(node = id, "sensing report dropped: {e}"),
+            }
+        }
         for r in &d.rx {
             match r.to_proto() {
                 Ok(info) => {
@@ -444,10 +467,7 @@ async fn node_task(id: NodeId, mut machine: Node, ends: NodeEnds) {
             }
         }
         let mut items = items.into_values().peekable();
-        let item_time = |d: &Downlink| match d {
-            Downlink::TxStarted { t, .. } | Downlink::TxEnded { t, .. } => *t,
-            Downlink::Rx(r) => r.t,
-        };
+        let item_time = Downlink::time;
         if d.kind == kind::START {
             started.store(true, Ordering::Relaxed);
             if let (Some(x), Some(v)) = (&external, machine.vehicle_mut()) {
