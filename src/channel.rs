@@ -869,6 +869,39 @@ impl ChannelEngine {
         links.outcome[iu] = RxOutcome::Own;
     }
 
+    /// Put node `i`'s pending request on air at `t`: its links, the summed powers, the
+    /// metrics, `TxStarted`, and its end (its airtime; one subframe for an SPS grant).
+    fn put_on_air(&mut self, i: NodeId, t: SimTime) {
+        let p = self.radios[i as usize].pending.take().expect("a queued start has a request");
+        let id = self.next_frame_id;
+        self.next_frame_id += 1;
+        let r = &mut self.radios[i as usize];
+        let tx_seq = r.tx_seq;
+        r.tx_seq += 1;
+        let tx_mw = crate::phy::dbm_to_mw(p.req.tx_power_dbm);
+        let mut links = self.link_pool.pop().unwrap_or_default();
+        self.eval_links(i, tx_seq, tx_mw, t, &mut links);
+        for ((tot, ops), &m) in self.total_mw.iter_mut().zip(self.ops_mw.iter_mut()).zip(&links.mw) {
+            *tot += m;
+            *ops += m;
+        }
+        self.ops_since_resync += 1;
+        let airtime = if p.req.sps.is_some() {
+            crate::sps::SUBFRAME
+        } else if p.req.frame.air_bytes == self.sc.config.phy.beacon_bytes {
+            self.sc.phy.airtime
+        } else {
+            self.sc.phy.airtime_for(p.req.frame.air_bytes)
+        };
+        let end = t + airtime.max(crate::time::SimDuration(1));
+        self.metrics.on_tx_start(i, &p.req.frame, p.req.cw, t);
+        self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
+        self.air.push(OnAir { id, tx: i, req: p.req, start: t, links });
+        self.radios[i as usize].transmitting = Some(id);
+        self.on_air[i as usize] = true;
+        self.ends.push(Reverse((end, id)));
+    }
+
     fn start_frames(&mut self, batch: &[NodeId], t: SimTime) {
         self.ensure_positions(t);
         if batch.len() >= 2 {
@@ -877,32 +910,7 @@ impl ChannelEngine {
         let n = self.radios.len();
         let first_new = self.air.len();
         for &i in batch {
-            let p = self.radios[i as usize].pending.take().expect("a queued countdown has a request");
-            let id = self.next_frame_id;
-            self.next_frame_id += 1;
-            let r = &mut self.radios[i as usize];
-            let tx_seq = r.tx_seq;
-            r.tx_seq += 1;
-            let tx_mw = crate::phy::dbm_to_mw(p.req.tx_power_dbm);
-            let mut links = self.link_pool.pop().unwrap_or_default();
-            self.eval_links(i, tx_seq, tx_mw, t, &mut links);
-            for ((tot, ops), &m) in self.total_mw.iter_mut().zip(self.ops_mw.iter_mut()).zip(&links.mw) {
-                *tot += m;
-                *ops += m;
-            }
-            self.ops_since_resync += 1;
-            let airtime = if p.req.frame.air_bytes == self.sc.config.phy.beacon_bytes {
-                self.sc.phy.airtime
-            } else {
-                self.sc.phy.airtime_for(p.req.frame.air_bytes)
-            };
-            let end = t + airtime.max(crate::time::SimDuration(1));
-            self.metrics.on_tx_start(i, &p.req.frame, p.req.cw, t);
-            self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
-            self.air.push(OnAir { id, tx: i, req: p.req, start: t, links });
-            self.radios[i as usize].transmitting = Some(id);
-            self.on_air[i as usize] = true;
-            self.ends.push(Reverse((end, id)));
+            self.put_on_air(i, t);
         }
         let min_rx = crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm);
         let noise = self.sc.phy.noise_mw;
@@ -1005,26 +1013,7 @@ impl ChannelEngine {
         }
         let first_new = self.air.len();
         for &i in batch {
-            let p = self.radios[i as usize].pending.take().expect("a queued grant has a request");
-            let id = self.next_frame_id;
-            self.next_frame_id += 1;
-            let rad = &mut self.radios[i as usize];
-            let tx_seq = rad.tx_seq;
-            rad.tx_seq += 1;
-            let tx_mw = crate::phy::dbm_to_mw(p.req.tx_power_dbm);
-            let mut links = self.link_pool.pop().unwrap_or_default();
-            self.eval_links(i, tx_seq, tx_mw, t, &mut links);
-            for ((tot, ops), &m) in self.total_mw.iter_mut().zip(self.ops_mw.iter_mut()).zip(&links.mw) {
-                *tot += m;
-                *ops += m;
-            }
-            self.ops_since_resync += 1;
-            self.metrics.on_tx_start(i, &p.req.frame, 0, t);
-            self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
-            self.air.push(OnAir { id, tx: i, req: p.req, start: t, links });
-            self.radios[i as usize].transmitting = Some(id);
-            self.on_air[i as usize] = true;
-            self.ends.push(Reverse((t + crate::sps::SUBFRAME, id)));
+            self.put_on_air(i, t);
         }
         let n = self.radios.len();
         let grants: Vec<SpsGrant> = self.air[first_new..].iter().map(|f| f.req.sps.expect("an SPS frame")).collect();

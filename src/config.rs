@@ -484,7 +484,8 @@ pub struct SpsConfig {
     pub bits_per_rb: u32,
     /// Selection window start T1 after the packet's subframe [ms].
     pub t1_ms: u32,
-    /// Selection window end T2, at most the reservation interval (and 100) [ms].
+    /// Selection window end T2; at most the reservation interval minus 1 ms (a resource
+    /// where the next beacon arrives would carry that one instead) [ms].
     pub t2_ms: u32,
     /// Sensing window [ms].
     pub sensing_window_ms: u32,

@@ -852,6 +852,23 @@ fn cmd_nodes(a: NodesArgs) -> Result<()> {
     Ok(())
 }
 
+/// The best wall time [s] of `repeat` direct runs of a scenario, and the last run.
+fn best_direct_run(sc: &Arc<Scenario>, repeat: u32) -> (f64, direct::DirectNetwork) {
+    let once = || {
+        let t0 = Instant::now();
+        let mut net = direct::DirectNetwork::new(sc.clone());
+        net.run_until_end(|_| true);
+        (t0.elapsed().as_secs_f64(), net)
+    };
+    let (mut best, mut last) = once();
+    for _ in 1..repeat {
+        let (w, net) = once();
+        best = best.min(w);
+        last = net;
+    }
+    (best, last)
+}
+
 fn cmd_bench(a: BenchArgs) -> Result<()> {
     if a.repeat == 0 || a.repeat > 1000 {
         bail!("--repeat {}: allowed range is [1, 1000]", a.repeat);
@@ -900,17 +917,9 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 c.duration_s = dur;
                 sc = Arc::new(Scenario::new(&c)?);
             }
-            let mut best = f64::INFINITY;
-            let mut frames = 0;
-            let mut rounds = (0, 0, 0);
-            for _ in 0..a.repeat.max(1) {
-                let t0 = Instant::now();
-                let mut net = direct::DirectNetwork::new(sc.clone());
-                net.run_until_end(|_| true);
-                best = best.min(t0.elapsed().as_secs_f64());
-                frames = net.channel.metrics.frames.transmitted;
-                rounds = (net.answer_steps, net.lookahead_groups, net.lookahead_slot_groups);
-            }
+            let (best, net) = best_direct_run(&sc, a.repeat);
+            let frames = net.channel.metrics.frames.transmitted;
+            let rounds = (net.answer_steps, net.lookahead_groups, net.lookahead_slot_groups);
             let links = frames as f64 * (sc.nodes() as f64 - 1.0);
             let floor = link_floor_s(&sc, links);
             println!(
@@ -980,6 +989,21 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 (rec - plain) * 1e6 / info.0.max(1) as f64
             );
         }
+        // The compared systems (sweep variants) on the same 80-vehicle scenario.
+        println!(
+            "systems (sweep variants), 80 vehicles, 250 m, direct transport, {} s simulated, best of {}",
+            a.duration, a.repeat
+        );
+        println!("{:>14} {:>9} {:>9} {:>8} {:>10}", "variant", "wall_s", "RTF", "frames", "downlinks");
+        for variant in ["adaptive", "baseline", "dcc-reactive", "dcc-adaptive", "cv2x-sps"] {
+            let mut c = scenario(80, 250.0)?.config.clone();
+            v2x_emu::sweep::apply_variant(&mut c, variant);
+            let sc = Arc::new(Scenario::new(&c)?);
+            let (best, net) = best_direct_run(&sc, a.repeat);
+            let (frames, downs) = (net.channel.metrics.frames.transmitted, net.downlinks);
+            println!("{:>14} {:>9.3} {:>9.1} {:>8} {:>10}", variant, best, a.duration / best, frames, downs);
+        }
+        println!("downlinks: what the channel handed the nodes (frames decoded, transmission events, CBR reports, SPS sensing reports): each a DDS item on the ros2 transport");
     }
     if a.transport != BenchTransport::Direct {
         let (domain_id, discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;

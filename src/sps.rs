@@ -7,10 +7,10 @@
 //! the transmission in its subframe and decides receptions.
 
 use crate::config::SpsConfig;
-use crate::protocol::{NodeId, SensedTx, SpsGrant};
+use crate::protocol::{SensedTx, SpsGrant};
 use crate::time::{SimDuration, SimTime};
 use rand::Rng;
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::VecDeque;
 
 /// One subframe [ms → SimDuration].
 pub const SUBFRAME: SimDuration = SimDuration(1_000_000);
@@ -42,7 +42,12 @@ pub fn overlap(a: u16, la: u16, b: u16, lb: u16) -> u16 {
 /// A reservation another UE announced, as last heard in its SCI.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Heard {
-    /// Subframe of the SCI.
+    /// First subchannel and subchannels of the resource.
+    subchannel: u16,
+    subchannels: u16,
+    /// Announced interval [ms].
+    rri: u64,
+    /// Subframe of the SCI (its phase modulo `rri` identifies the resource).
     subframe: u64,
     /// PSSCH-RSRP [dBm].
     rsrp_dbm: f64,
@@ -83,8 +88,9 @@ pub struct SpsMac {
     /// Reservation interval [ms].
     rri: u64,
     resv: Option<Reservation>,
-    /// Announced reservations by (sender, first subchannel, subchannels, interval, phase).
-    heard: BTreeMap<(NodeId, u16, u16, u64, u64), Heard>,
+    /// Announced reservations, per sender: the latest SCI of each resource it used in
+    /// the sensing window (a resource is its subchannels, interval and phase).
+    heard: Vec<Vec<Heard>>,
     /// Sensed power per (subframe, subchannel) over the sensing window, a ring indexed
     /// by subframe modulo the window [mW].
     rssi: Vec<f64>,
@@ -92,6 +98,8 @@ pub struct SpsMac {
     rssi_tag: Vec<u64>,
     /// Subframes this UE transmitted in (it could not sense them), oldest first.
     own: VecDeque<u64>,
+    /// 10·log10 of the resource elements of 0, 1, … subchannels (power → RSRP) [dB].
+    re_db: Vec<f64>,
     /// Reselections so far, and counter expiries so far.
     pub reselections: u64,
     /// Counter expiries so far (each a keep-or-reselect draw).
@@ -110,10 +118,11 @@ impl SpsMac {
             rri: SpsConfig::rri_ms(rate_hz).unwrap_or(100) as u64,
             c: c.clone(),
             resv: None,
-            heard: BTreeMap::new(),
+            heard: Vec::new(),
             rssi: vec![0.0; w * c.subchannels as usize],
             rssi_tag: vec![u64::MAX; w],
             own: VecDeque::new(),
+            re_db: (0..=c.subchannels as u16).map(|l| 10.0 * resource_elements(c, l).log10()).collect(),
             reselections: 0,
             expiries: 0,
             last: None,
@@ -157,8 +166,24 @@ impl SpsMac {
         }
         if s.sci_decoded && g.rri_ms > 0 {
             let p = g.rri_ms as u64;
-            let rsrp_dbm = s.rx_power_dbm - 10.0 * resource_elements(&self.c, g.subchannels).log10();
-            self.heard.insert((s.sender, g.subchannel, g.subchannels, p, sf % p), Heard { subframe: sf, rsrp_dbm });
+            let re_db = match self.re_db.get(g.subchannels as usize) {
+                Some(&db) => db,
+                None => 10.0 * resource_elements(&self.c, g.subchannels).log10(),
+            };
+            let rsrp_dbm = s.rx_power_dbm - re_db;
+            let h = Heard { subchannel: g.subchannel, subchannels: g.subchannels, rri: p, subframe: sf, rsrp_dbm };
+            let i = s.sender as usize;
+            if self.heard.len() <= i {
+                self.heard.resize(i + 1, Vec::new());
+            }
+            let mine = &mut self.heard[i];
+            let same = |o: &Heard| {
+                o.subchannel == h.subchannel && o.subchannels == h.subchannels && o.rri == p && o.subframe % p == sf % p
+            };
+            match mine.iter_mut().find(|o| same(o)) {
+                Some(o) => *o = h,
+                None => mine.push(h),
+            }
         }
     }
 
@@ -175,7 +200,9 @@ impl SpsMac {
         while self.own.front().is_some_and(|&z| z < from) {
             self.own.pop_front();
         }
-        self.heard.retain(|_, h| h.subframe >= from);
+        for v in &mut self.heard {
+            v.retain(|h| h.subframe >= from);
+        }
     }
 
     fn draw_counter(&self, rng: &mut impl Rng) -> u32 {
@@ -228,41 +255,65 @@ impl SpsMac {
         self.prune(n);
         let c = &self.c;
         let p = self.rri;
-        let t2 = (c.t2_ms as u64).min(p).max(c.t1_ms as u64);
+        // A resource in the subframe where the next beacon arrives (n + P) would carry
+        // that beacon instead, every other period: the window ends at n + P - 1.
+        let t2 = (c.t2_ms as u64).min(p - 1).max(c.t1_ms as u64);
         let positions = (c.subchannels as u16).saturating_sub(self.len) + 1;
         let counter = self.draw_counter(rng);
-        // Step 1: every single-subframe candidate in [n + T1, n + T2].
-        let mut cands: Vec<(u64, u16)> = Vec::new();
-        for y in (n + c.t1_ms as u64)..=(n + t2) {
-            for x in 0..positions {
-                cands.push((y, x));
-            }
-        }
-        let total = cands.len();
+        // Step 1: every single-subframe candidate in [n + T1, n + T2], index
+        // (y - y0)·positions + x.
+        let (y0, y1) = (n + c.t1_ms as u64, n + t2);
+        let pos = positions as usize;
+        let total = (y1 - y0 + 1) as usize * pos;
+        let at = |i: usize| (y0 + (i / pos) as u64, (i % pos) as u16);
         // Step 3 (half duplex): subframes it did not monitor, repeated at P_step.
         let step = p.min(100);
-        let own: Vec<u64> = self.own.iter().copied().collect();
-        cands.retain(|&(y, _)| !own.iter().any(|&z| y > z && (y - z) % step == 0));
-        let after_own = cands.clone();
-        // Step 4, raising the threshold while too few remain (step 5).
+        let mut own_out = vec![false; total];
+        for &z in &self.own {
+            for (i, o) in own_out.iter_mut().enumerate() {
+                let y = at(i).0;
+                *o |= y > z && (y - z) % step == 0;
+            }
+        }
+        // Step 4's exclusions, per announced resource: the candidates whose next
+        // `counter` occurrences meet one of its next occurrences on a shared subchannel.
+        let len = self.len;
+        let mut blocks: Vec<(f64, Vec<usize>)> = Vec::new();
+        for h in self.heard.iter().flatten() {
+            let xs: Vec<u16> = (0..positions).filter(|&x| overlap(x, len, h.subchannel, h.subchannels) > 0).collect();
+            let mut hit = Vec::new();
+            for y in y0..=y1 {
+                let meets = if h.rri == p {
+                    // Same interval: every occurrence of the candidate has its phase.
+                    y > h.subframe && (y - h.subframe) % p == 0
+                } else {
+                    (0..counter as u64).any(|j| {
+                        let target = y + j * p;
+                        target > h.subframe && (target - h.subframe) % h.rri == 0
+                    })
+                };
+                if meets {
+                    hit.extend(xs.iter().map(|&x| (y - y0) as usize * pos + x as usize));
+                }
+            }
+            if !hit.is_empty() {
+                blocks.push((h.rsrp_dbm, hit));
+            }
+        }
+        // Raising the threshold while too few remain (step 5).
         let want = ((c.min_candidate_fraction * total as f64).ceil() as usize).max(1);
         let mut th = c.rsrp_threshold_dbm;
-        let len = self.len;
-        let heard: Vec<((u16, u16, u64), Heard)> = self.heard.iter().map(|(k, h)| ((k.1, k.2, k.3), *h)).collect();
-        let mut remaining;
+        let mut out = vec![false; total];
         let mut rounds = 0;
+        let mut remaining: Vec<(u64, u16)>;
         loop {
-            remaining = after_own.clone();
-            remaining.retain(|&(y, x)| {
-                !heard.iter().any(|&((hx, hl, hp), h)| {
-                    h.rsrp_dbm > th
-                        && overlap(x, len, hx, hl) > 0
-                        && (0..counter as u64).any(|j| {
-                            let target = y + j * p;
-                            target > h.subframe && (target - h.subframe) % hp == 0
-                        })
-                })
-            });
+            out.copy_from_slice(&own_out);
+            for (rsrp, hit) in &blocks {
+                if *rsrp > th {
+                    hit.iter().for_each(|&i| out[i] = true);
+                }
+            }
+            remaining = (0..total).filter(|&i| !out[i]).map(at).collect();
             rounds += 1;
             if remaining.len() >= want || rounds > 100 {
                 break;
@@ -270,7 +321,7 @@ impl SpsMac {
             th += c.rsrp_step_db;
         }
         if remaining.is_empty() {
-            remaining = after_own;
+            remaining = (0..total).filter(|&i| !own_out[i]).map(at).collect();
         }
         if remaining.is_empty() {
             remaining = (0..positions).map(|x| (n + c.t1_ms as u64, x)).collect();
@@ -327,6 +378,7 @@ impl SpsMac {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::protocol::NodeId;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
@@ -369,11 +421,11 @@ mod tests {
             }
             let g = m.grant(subframe_start(2000), &mut rng);
             let sel = m.last.unwrap();
-            assert_eq!(sel.total, 400, "100 subframes x 4 positions");
+            assert_eq!(sel.total, 396, "99 subframes x 4 positions");
             // The other's next reservations are subframes 2037, 2137, …: none overlaps.
             let same_phase = g.subframe % 100 == 37;
             assert!(!(same_phase && overlap(g.subchannel, 2, 1, 2) > 0), "seed {seed}: chose {g:?}");
-            assert_eq!(sel.remaining, 400 - 3, "three positions at phase 37 overlap subchannels 1-2");
+            assert_eq!(sel.remaining, 396 - 3, "three positions at phase 37 overlap subchannels 1-2");
             assert_eq!(sel.threshold_dbm, c.rsrp_threshold_dbm);
         }
     }
@@ -396,7 +448,7 @@ mod tests {
         m.grant(subframe_start(1100), &mut rng);
         let sel = m.last.unwrap();
         // -110, -107, -104, -101 free 0, 0, 12, 18 phases; -98 frees phases 76..99: 24
-        // phases x 4 positions = 96 >= 20 % of 400.
+        // phases x 4 positions = 96 >= 20 % of 396.
         assert_eq!(sel.threshold_dbm, -98.0, "{sel:?}");
         assert_eq!(sel.remaining, 96, "{sel:?}");
         assert!((76..100).contains(&(sel.chosen.0 % 100)), "{sel:?}");

@@ -646,6 +646,18 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
             })
             .collect()
     };
+    // A chart over the vehicle counts, legend upper left, no marker lines.
+    let vehicles_chart = |title: String, y_label: &str, y_range: (f64, f64), series: Vec<Series>| Chart {
+        title,
+        x_label: "vehicles".into(),
+        y_label: y_label.into(),
+        x_range: xr,
+        y_range,
+        series,
+        hlines: vec![],
+        vlines: vec![],
+        legend_upper_left: true,
+    };
     let ymax = |series: &[Series], floor: f64| {
         series.iter().flat_map(|s| s.points.iter().map(|p| p.1 + p.2)).fold(floor, f64::max) * 1.1
     };
@@ -816,20 +828,9 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
             markers: false,
         });
         let name = format!("blr_causes_{r}m");
-        render(
-            &Chart {
-                title: format!("Lost pairs by cause, radius {r} m, {main_variant} (% of intended pairs)"),
-                x_label: "vehicles".into(),
-                y_label: "share of intended pairs lost [%]".into(),
-                x_range: xr,
-                y_range: (0.0, ymax(&series, 0.1)),
-                series,
-                hlines: vec![],
-                vlines: vec![],
-                legend_upper_left: true,
-            },
-            &dir.join(&name),
-        )?;
+        let title = format!("Lost pairs by cause, radius {r} m, {main_variant} (% of intended pairs)");
+        let y_range = (0.0, ymax(&series, 0.1));
+        render(&vehicles_chart(title, "share of intended pairs lost [%]", y_range, series), &dir.join(&name))?;
         names.push(name);
     }
 
@@ -853,20 +854,8 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
             }
         }
         let lo = if path == "/mean_rsu_power_dbm" { 15.0 } else { 0.0 };
-        render(
-            &Chart {
-                title: title.into(),
-                x_label: "vehicles".into(),
-                y_label: ylabel.into(),
-                x_range: xr,
-                y_range: (lo, ymax(&series, lo + 1.0)),
-                series,
-                hlines: vec![],
-                vlines: vec![],
-                legend_upper_left: true,
-            },
-            &dir.join(file),
-        )?;
+        let y_range = (lo, ymax(&series, lo + 1.0));
+        render(&vehicles_chart(title.into(), ylabel, y_range, series), &dir.join(file))?;
         names.push(file.into());
     }
 
@@ -898,20 +887,8 @@ pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow:
                     })
                     .collect();
                 let name = format!("systems_{file}_{r}m");
-                render(
-                    &Chart {
-                        title: format!("{title}, radius {r} m"),
-                        x_label: "vehicles".into(),
-                        y_label: ylabel.into(),
-                        x_range: xr,
-                        y_range: (0.0, ymax(&series, 0.1)),
-                        series,
-                        hlines: vec![],
-                        vlines: vec![],
-                        legend_upper_left: true,
-                    },
-                    &dir.join(&name),
-                )?;
+                let y_range = (0.0, ymax(&series, 0.1));
+                render(&vehicles_chart(format!("{title}, radius {r} m"), ylabel, y_range, series), &dir.join(&name))?;
                 names.push(name);
             }
         }

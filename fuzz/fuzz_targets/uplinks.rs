@@ -6,7 +6,7 @@ use libfuzzer_sys::fuzz_target;
 use std::sync::Arc;
 use v2x_emu::channel::ChannelEngine;
 use v2x_emu::mobility::Kinematics;
-use v2x_emu::protocol::{ExternalInput, Frame, FrameKind, NodeState, TxRequest, Uplink};
+use v2x_emu::protocol::{ExternalInput, Frame, FrameKind, NodeState, SpsGrant, TxRequest, Uplink};
 use v2x_emu::time::{SimDuration, SimTime};
 
 struct Bytes<'a>(&'a [u8]);
@@ -18,6 +18,9 @@ impl Bytes<'_> {
     }
     fn u8(&mut self) -> Option<u8> {
         self.take::<1>().map(|b| b[0])
+    }
+    fn u16(&mut self) -> Option<u16> {
+        self.take::<2>().map(u16::from_le_bytes)
     }
     fn u32(&mut self) -> Option<u32> {
         self.take::<4>().map(u32::from_le_bytes)
@@ -72,6 +75,13 @@ fuzz_target!(|data: &[u8]| {
                     backoff_slots: b.u32().unwrap_or(0),
                     cw: b.u32().unwrap_or(0),
                     payload,
+                    // Grants on a CSMA channel are refused; the engine must say so.
+                    sps: (b.u8().unwrap_or(1) % 4 == 0).then(|| SpsGrant {
+                        subframe: b.u64().unwrap_or(0),
+                        subchannel: b.u16().unwrap_or(0),
+                        subchannels: b.u16().unwrap_or(0),
+                        rri_ms: b.u16().unwrap_or(0),
+                    }),
                 })
             }
             3 => Uplink::CancelTx { req_id: b.u64().unwrap_or(0) },

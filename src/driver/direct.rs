@@ -28,6 +28,8 @@ pub struct DirectNetwork {
     scratch: Vec<Uplink>,
     /// Instants stepped.
     pub steps: u64,
+    /// Downlinks handed to the nodes.
+    pub downlinks: u64,
     /// Instants at which some node had to answer (a timer, a `TxEnded`, or a
     /// reception at a reactive node): the round trips a networked transport needs.
     pub answer_steps: u64,
@@ -86,6 +88,7 @@ impl DirectNetwork {
             touched_list: Vec::new(),
             scratch: Vec::new(),
             steps: 0,
+            downlinks: 0,
             answer_steps: 0,
             lookahead_groups: 0,
             lookahead_slot_groups: 0,
@@ -201,6 +204,7 @@ impl DirectNetwork {
     pub fn step(&mut self, t: SimTime) {
         let downs = self.channel.advance(t);
         self.steps += 1;
+        self.downlinks += downs.len() as u64;
         if let Some(log) = &mut self.log {
             log.extend(downs.iter().cloned());
         }
