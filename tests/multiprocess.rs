@@ -153,6 +153,45 @@ fn channel_and_node_processes_give_the_direct_results() {
 }
 
 #[test]
+fn split_runs_with_lte_v2x_and_dcc_give_the_direct_results() {
+    if !inside_lo_netns("split_runs_with_lte_v2x_and_dcc_give_the_direct_results") {
+        return;
+    }
+    // The channel and two node processes: LTE-V2X grants and sensing reports, and DCC's
+    // CBR reports, cross process boundaries like every other item of a step.
+    let d = tempfile::tempdir().unwrap();
+    let cfg = d.path().join("dcc.toml");
+    std::fs::write(&cfg, "duration_s = 5.0\n[vehicles]\ncount = 12\n[phy]\nbeacon_bytes = 4000\n").unwrap();
+    let cfg = cfg.to_str().unwrap();
+    let cases: [(u16, &str, Vec<&str>); 2] = [
+        (170, "cv2x-sps", vec!["--preset", "cv2x-sps", "--vehicles", "12", "--duration", "5", "--seed", "31"]),
+        (171, "dcc-reactive", vec!["--config", cfg, "--seed", "21", "--rate-policy", "dcc-reactive"]),
+    ];
+    for (domain, name, scenario) in cases {
+        let reference = d.path().join(format!("{name}-direct"));
+        let mut args = vec!["run", "--transport", "direct", "--quiet", "--out", reference.to_str().unwrap()];
+        args.extend(&scenario);
+        let o = Command::new(bin()).args(&args).output().unwrap();
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = d.path().join(format!("{name}-split"));
+        let mut args = vec!["channel", "--quiet", "--start-timeout", "30", "--out", out.to_str().unwrap()];
+        args.extend(&scenario);
+        let ch = spawn(v2x(domain, &args));
+        let nodes: Vec<Child> = ["veh_0-5,rsu_0-1", "veh_6-11,rsu_2-3"]
+            .iter()
+            .map(|g| spawn(v2x(domain, &["nodes", "--ids", g])))
+            .collect();
+        let o = finish(ch, Duration::from_secs(90));
+        assert!(o.status.success(), "channel failed: {}", stderr(&o));
+        for n in nodes {
+            let o = finish(n, Duration::from_secs(30));
+            assert!(o.status.success(), "node process failed: {}", stderr(&o));
+        }
+        assert_same_as_direct(&out, &reference, &format!("{name}: channel + two node processes"));
+    }
+}
+
+#[test]
 fn processes_in_separate_network_namespaces_give_the_direct_results() {
     if !inside_lo_netns("processes_in_separate_network_namespaces_give_the_direct_results") {
         return;
