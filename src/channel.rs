@@ -79,8 +79,11 @@ struct Radio {
 struct Lock {
     /// Frame id.
     frame: u64,
-    /// Minimum SINR over the frame so far (linear).
-    min_sinr: f64,
+    /// Largest interference over the frame so far [mW]: the minimum SINR is
+    /// `mw / (noise + max_interference_mw)`, the same number as the minimum of the
+    /// per-start SINRs (rounded addition and division are monotone), one division
+    /// per reception instead of one per frame start.
+    max_interference_mw: f64,
     /// When the frame started.
     start: SimTime,
     /// Its received power [mW].
@@ -222,6 +225,8 @@ pub struct ChannelEngine {
     locks: Vec<Option<Lock>>,
     /// Scratch: the nodes starting a frame in this instant.
     starting: Vec<bool>,
+    /// Scratch: the nodes whose carrier sense or CBR state changed.
+    changed: Vec<u32>,
     /// Nodes marked down: their radio is silent and they receive nothing.
     down: Vec<bool>,
     /// Evaluate links on the rayon pool from this many nodes on (None: never).
@@ -347,6 +352,7 @@ impl ChannelEngine {
             on_air: vec![false; n],
             locks: vec![None; n],
             starting: vec![false; n],
+            changed: Vec::new(),
             down: vec![false; n],
             parallel_from: (LINK_THREADS.load(std::sync::atomic::Ordering::Relaxed) > 1).then_some(PARALLEL_MIN_NODES),
             stats: EngineStats::default(),
@@ -659,14 +665,27 @@ impl ChannelEngine {
         let busy_mw = self.sc.phy.busy_mw;
         let cbr_mw = self.sc.cbr_mw;
         let locks_busy = self.sc.phy.carrier_sense == CarrierSense::ReceiverBusy;
-        for j in 0..self.radios.len() {
-            // The common case, nothing changed, in a tight loop over the hot arrays.
+        // First the nodes whose state changed, in a tight loop over the hot arrays (the
+        // common case is none), then their changes in node order.
+        let mut changed = std::mem::take(&mut self.changed);
+        changed.clear();
+        let n = self.radios.len();
+        let (total, on_air, locks) = (&self.total_mw[..n], &self.on_air[..n], &self.locks[..n]);
+        let (cbr_busy, sensed) = (&self.cbr_busy[..n], &self.sensed[..n]);
+        for j in 0..n {
+            // Without short-circuits: no branch but the rare push.
+            let energy = total[j];
+            let cbr = on_air[j] | (energy >= cbr_mw);
+            let busy = on_air[j] | (energy >= busy_mw) | (locks_busy & locks[j].is_some());
+            if (cbr != cbr_busy[j]) | (busy != sensed[j]) {
+                changed.push(j as u32);
+            }
+        }
+        for &j in &changed {
+            let j = j as usize;
             let energy = self.total_mw[j];
             let cbr = self.on_air[j] || energy >= cbr_mw;
             let busy = self.on_air[j] || energy >= busy_mw || (locks_busy && self.locks[j].is_some());
-            if cbr == self.cbr_busy[j] && busy == self.sensed[j] {
-                continue;
-            }
             if cbr != self.cbr_busy[j] {
                 self.cbr_busy[j] = cbr;
                 self.metrics.on_busy(j as NodeId, now, cbr);
@@ -686,6 +705,7 @@ impl ChannelEngine {
                 }
             }
         }
+        self.changed = changed;
     }
 
     /// Process every channel event at `t` (frame ends, then the batch of starts) and
@@ -913,13 +933,28 @@ impl ChannelEngine {
             self.put_on_air(i, t);
         }
         let min_rx = crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm);
-        let noise = self.sc.phy.noise_mw;
         let phy = self.sc.phy;
         for &i in batch {
             self.starting[i as usize] = true;
         }
-        let single = first_new + 1 == self.air.len();
-        for j in 0..n {
+        // The receivers with something to decide: with one new frame, those starting,
+        // locked, or able to detect it (the common case, an idle receiver that cannot,
+        // keeps the outcome "below SNR" and has no SINR to update), found in a tight loop
+        // first and then handled in node order.
+        let mut work = std::mem::take(&mut self.changed);
+        work.clear();
+        if first_new + 1 == self.air.len() {
+            let (starting, locks, mw) = (&self.starting[..n], &self.locks[..n], &self.air[first_new].links.mw[..n]);
+            for j in 0..n {
+                if starting[j] | locks[j].is_some() | (mw[j] >= min_rx) {
+                    work.push(j as u32);
+                }
+            }
+        } else {
+            work.extend(0..n as u32);
+        }
+        for &j in &work {
+            let j = j as usize;
             if self.starting[j] {
                 // Half duplex: whatever it was receiving is lost, and so are the new frames.
                 if let Some(lock) = self.locks[j].take() {
@@ -936,11 +971,6 @@ impl ChannelEngine {
                 continue;
             }
             let lock = &mut self.locks[j];
-            if single && lock.is_none() && self.air[first_new].links.mw[j] < min_rx {
-                // The common case: one new frame, too weak to detect, at an idle receiver
-                // (its outcome is already "below SNR"), and no SINR to update.
-                continue;
-            }
             // Not starting now: transmitting means an older frame.
             let already_tx = self.on_air[j];
             // Candidates to lock on: the strongest new frame that clears the SNR threshold;
@@ -984,16 +1014,16 @@ impl ChannelEngine {
             if let Some((k, _)) = best {
                 let f = &mut self.air[first_new + k];
                 f.links.outcome[j] = RxOutcome::Locked;
-                *lock = Some(Lock { frame: f.id, min_sinr: f64::INFINITY, start: t, mw: f.links.mw[j] });
+                *lock = Some(Lock { frame: f.id, max_interference_mw: 0.0, start: t, mw: f.links.mw[j] });
             }
             // Minimum SINR of the locked frame: the interference is everything on air at
             // this receiver but the locked frame, from the maintained total (O(1)).
             if let Some(l) = lock.as_mut() {
                 let interference = (self.total_mw[j] - l.mw).max(0.0);
-                let sinr = l.mw / (noise + interference);
-                l.min_sinr = l.min_sinr.min(sinr);
+                l.max_interference_mw = l.max_interference_mw.max(interference);
             }
         }
+        self.changed = work;
         for &i in batch {
             self.starting[i as usize] = false;
         }
@@ -1145,11 +1175,16 @@ impl ChannelEngine {
         let grant = f.req.sps;
         let vehicles = self.sc.vehicles as usize;
         let Links { mw, distance_m, los, outcome, sinr, sci } = &mut f.links;
+        let sps = grant.zip(self.sps);
         for j in 0..mw.len() {
             if j == tx || self.down[j] {
                 continue;
             }
-            if let (Some(g), Some(r)) = (grant, self.sps) {
+            if sps.is_none() && outcome[j] == RxOutcome::BelowSnr {
+                // The common case (not detected): nothing to decide or deliver.
+                continue;
+            }
+            if let Some((g, r)) = sps {
                 // Decided when the subframe began. What the radio sensed goes to every
                 // vehicle that could measure it (at most 10 dB under its band's noise).
                 if j < vehicles && sinr[j] >= 0.0 && mw[j] >= 0.1 * g.subchannels as f64 * r.sub_noise_mw {
@@ -1187,8 +1222,8 @@ impl ChannelEngine {
                 match *lock {
                     Some(l) if l.frame == id => {
                         *lock = None;
-                        sinr_lin = l.min_sinr;
-                        o = if l.min_sinr >= th { RxOutcome::Decoded } else { RxOutcome::SinrCollision };
+                        sinr_lin = l.mw / (noise + l.max_interference_mw);
+                        o = if sinr_lin >= th { RxOutcome::Decoded } else { RxOutcome::SinrCollision };
                     }
                     _ => o = RxOutcome::HalfDuplex,
                 }
@@ -1223,5 +1258,25 @@ impl ChannelEngine {
         }
         self.now = self.now.max(end);
         self.metrics.finish(end);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    proptest! {
+        /// A lock keeps the largest interference instead of the smallest SINR: the two
+        /// give the same bits, because rounded addition and division are monotone.
+        #[test]
+        fn min_sinr_from_the_largest_interference_is_exact(
+            mw in 1e-15f64..1e-3,
+            noise in 1e-14f64..1e-9,
+            interference in proptest::collection::vec(0f64..1e-3, 1..20),
+        ) {
+            let min_sinr = interference.iter().map(|&i| mw / (noise + i)).fold(f64::INFINITY, f64::min);
+            let max_i = interference.iter().fold(0.0f64, |a, &i| a.max(i));
+            prop_assert_eq!(min_sinr.to_bits(), (mw / (noise + max_i)).to_bits());
+        }
     }
 }

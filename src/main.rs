@@ -884,6 +884,7 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
         c.seed = a.seed;
         Ok(Arc::new(Scenario::new(&c)?))
     };
+    let mut m = Measured::default();
     if a.transport != BenchTransport::Ros2 {
         println!(
             "direct transport, single thread, {} s simulated per case (10 000 vehicles: 2 s), best of {}",
@@ -938,6 +939,12 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 rounds.1,
                 rounds.2
             );
+            match v {
+                80 if r == 250.0 => m.direct_80 = Some((best, floor)),
+                1000 => m.direct_1000 = Some((best, floor, dur)),
+                10_000 => m.direct_10k = Some((best, floor, dur, peak_rss_mb())),
+                _ => {}
+            }
         }
         println!("floor_s: the link arithmetic alone for the same links (distance, the link's draws, path loss and gain) in one thread; x_floor = wall_s / floor_s; rss_mb: the bench process's peak so far");
         println!("answers: instants at which a node must answer (ros2 round trips); la_bound: round trips with a lookahead up to the next channel event (an upper bound of what lookahead saves); la_busy: with the window of this model (to the next channel event, or one slot after the step of a node whose medium is idle)");
@@ -1007,12 +1014,23 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
     }
     if a.transport != BenchTransport::Direct {
         let (domain_id, discovery) = v2x_emu::ros2::from_env().map_err(anyhow::Error::msg)?;
+        // The floor under every case: a bare DDS round trip, laid out and pinned as a
+        // run, on a participant holding as many endpoints as the case's run.
+        let pin = ros2::current_cpu();
+        let bare = |case: u16, nodes: u32| {
+            let idle = nodes as usize * 5 / 2;
+            ros2::pingpong::round_trip_us((domain_id + 60 + case) % 233, discovery, pin, 2000, 3, idle)
+        };
+        let rt0 = bare(0, 0)?;
+        println!(
+            "bare DDS round trip (ros2-client on RustDDS, two nodes of one participant, pinned, a small message each way; best of 3 x 2000): {rt0:.1} us alone"
+        );
         println!(
             "ros2 transport (one DDS participant, a ROS 2 node per vehicle and RSU, pinned to one CPU), pace max, {} s simulated, best of {}",
             a.duration, a.repeat
         );
         println!(
-            "{:>8} {:>8} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10}",
+            "{:>8} {:>8} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12} {:>10} {:>8} {:>9} {:>8}",
             "vehicles",
             "radius_m",
             "wall_s",
@@ -1021,16 +1039,22 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             "round_trips",
             "node_steps",
             "identical",
-            "startup_s"
+            "startup_s",
+            "rtt_us",
+            "floor_s",
+            "x_floor"
         );
         let mut cases = vec![(20u32, 250.0), (80, 250.0)];
         if a.scale {
             cases.extend([(200, 500.0), (500, 500.0), (1000, 1000.0), (2000, 1000.0)]);
         }
-        for (v, r) in cases {
+        for (case, (v, r)) in cases.into_iter().enumerate() {
             let sc = scenario(v, r)?;
             let mut best = f64::INFINITY;
             let mut last = None;
+            // With ~5 endpoints per node (2.5 matched pairs) on the participant.
+            // (2 000 nodes do not fit this machine's descriptor limit: see below.)
+            let rt_us = if v >= 2000 { f64::NAN } else { bare(case as u16 + 1, sc.nodes())? };
             for rep in 0..a.repeat.max(1) {
                 // A fresh domain per run: the participant of an earlier run in this
                 // process must not be discovered (and matched) by the next one.
@@ -1053,6 +1077,9 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                     Ok(x) => x,
                     Err(f) if v > 80 => {
                         println!("{:>8} {:>8} failed: {}", v, r, f.error);
+                        if v == 2000 {
+                            m.ros2_2000 = Some(Err(f.error.to_string()));
+                        }
                         last = None;
                         break;
                     }
@@ -1072,8 +1099,11 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 v
             };
             let same = strip(&Summary::of(&res)) == strip(&Summary::of(&reference));
+            // The floor: the model (the direct transport's wall), a bare DDS round trip
+            // for each step (a message to one node and its answer), and the start-up.
+            let floor = reference.wall_time_s + ts.steps_sent as f64 * rt_us * 1e-6 + startup;
             println!(
-                "{:>8} {:>8} {:>10.3} {:>12.2} {:>12.3} {:>12} {:>12} {:>12} {:>10.2}",
+                "{:>8} {:>8} {:>10.3} {:>12.2} {:>12.3} {:>12} {:>12} {:>12} {:>10.2} {:>8.1} {:>9.2} {:>8.2}",
                 v,
                 r,
                 best,
@@ -1082,12 +1112,22 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 ts.round_trips,
                 ts.steps_sent,
                 if same { "yes" } else { "NO" },
-                startup
+                startup,
+                rt_us,
+                floor,
+                best / floor
             );
+            match v {
+                500 => m.ros2_500 = Some((best, a.duration, floor, rt_us)),
+                1000 => m.ros2_1000 = Some((best, a.duration, floor, startup, rt_us)),
+                2000 => m.ros2_2000 = Some(Ok(best)),
+                _ => {}
+            }
             if !same {
                 bail!("ros2 and direct summaries differ for {v} vehicles at {r} m");
             }
         }
+        println!("rtt_us: a bare DDS round trip on a participant holding as many endpoints as the run (2.5 matched writer/reader pairs per node); floor_s: the direct transport's wall (the model) + node_steps x rtt_us (each step is a message to one node and its answer) + startup_s; x_floor = wall_s / floor_s");
         // The cost of recording on this transport: 80 vehicles with and without --record.
         {
             let sc = scenario(80, 250.0)?;
@@ -1161,7 +1201,132 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
             bail!("the three-process run differs from the direct transport");
         }
     }
+    m.print(a.scale, a.transport);
     Ok(())
+}
+
+/// What one `bench` run measured of the targets of issue 11 (README, "Scale").
+#[derive(Default)]
+struct Measured {
+    /// 80 vehicles, 250 m: (wall [s], arithmetic floor [s]).
+    direct_80: Option<(f64, f64)>,
+    /// 1 000 vehicles: (wall [s], floor [s], simulated [s]).
+    direct_1000: Option<(f64, f64, f64)>,
+    /// 10 000 vehicles: (wall [s], floor [s], simulated [s], peak RSS [MB]).
+    direct_10k: Option<(f64, f64, f64, f64)>,
+    /// ros2, 500 vehicles: (wall [s], simulated [s], floor [s], bare round trip [µs]).
+    ros2_500: Option<(f64, f64, f64, f64)>,
+    /// ros2, 1 000 vehicles: (wall [s], simulated [s], floor [s], start-up [s], bare
+    /// round trip [µs]).
+    ros2_1000: Option<(f64, f64, f64, f64, f64)>,
+    /// ros2, 2 000 vehicles: the wall time [s], or why it could not run.
+    ros2_2000: Option<Result<f64, String>>,
+}
+
+impl Measured {
+    /// The targets side by side with what this run measured and the floor under each.
+    fn print(&self, scale: bool, transport: BenchTransport) {
+        let not_run = |direct: bool, big: bool| -> String {
+            let wanted = if direct { BenchTransport::Ros2 } else { BenchTransport::Direct };
+            match (transport == wanted, big && !scale) {
+                (true, _) => format!("not run (--transport {})", if direct { "direct" } else { "ros2" }),
+                (false, true) => "not run (--scale)".into(),
+                (false, false) => "not run".into(),
+            }
+        };
+        let yes = |ok: bool| if ok { "yes" } else { "NO" };
+        let mut rows: Vec<[String; 5]> = Vec::new();
+        let mut row = |what: &str, target: &str, got: Option<(String, String, bool)>, missing: String| {
+            let (measured, floor, met) = got.unwrap_or((missing, String::new(), false));
+            let met = if floor.is_empty() && measured.starts_with("not run") { "-" } else { yes(met) };
+            rows.push([what.into(), target.into(), measured, floor, met.into()]);
+        };
+        row(
+            "direct, 1 000 vehicles, 1000 m",
+            ">= 10x real time (60 s in <= 6 s)",
+            self.direct_1000.map(|(w, f, d)| {
+                (
+                    format!("{:.2}x ({w:.1} s)", d / w),
+                    format!("link arithmetic alone: {:.1}x in 1 thread, {:.1}x in 2", d / f, 2.0 * d / f),
+                    d / w >= 10.0,
+                )
+            }),
+            not_run(true, false),
+        );
+        row(
+            "direct, 80 vehicles, 250 m",
+            "<= 2.5x the arithmetic floor",
+            self.direct_80.map(|(w, f)| (format!("{:.1}x ({w:.3} s)", w / f), format!("floor {f:.3} s"), w / f <= 2.5)),
+            not_run(true, false),
+        );
+        row(
+            "direct, 10 000 vehicles, 3162 m",
+            "peak memory <= 2 GB",
+            self.direct_10k.map(|(.., rss)| (format!("{rss:.0} MB"), String::new(), rss <= 2048.0)),
+            not_run(true, true),
+        );
+        row(
+            "direct, 10 000 vehicles, 3162 m",
+            ">= 0.05x real time",
+            self.direct_10k.map(|(w, f, d, _)| {
+                (
+                    format!("{:.3}x ({w:.0} s per {d} s)", d / w),
+                    format!("link arithmetic alone: {:.3}x in 1 thread", d / f),
+                    d / w >= 0.05,
+                )
+            }),
+            not_run(true, true),
+        );
+        let dds = |f: f64, d: f64, rt: f64| {
+            format!("model + a bare DDS round trip ({rt:.0} us) per step + start-up: {:.2}x", d / f)
+        };
+        row(
+            "ros2, one process, 500 vehicles",
+            ">= 2x real time",
+            self.ros2_500.map(|(w, d, f, rt)| (format!("{:.2}x ({w:.1} s)", d / w), dds(f, d, rt), d / w >= 2.0)),
+            not_run(false, true),
+        );
+        row(
+            "ros2, one process, 1 000 vehicles",
+            ">= 1x real time",
+            self.ros2_1000.map(|(w, d, f, _, rt)| (format!("{:.2}x ({w:.1} s)", d / w), dds(f, d, rt), d / w >= 1.0)),
+            not_run(false, true),
+        );
+        row(
+            "ros2, one process, 1 000 vehicles",
+            "start-up <= 3 s",
+            self.ros2_1000.map(|(_, _, _, s, _)| (format!("{s:.2} s"), String::new(), s <= 3.0)),
+            not_run(false, true),
+        );
+        row(
+            "ros2, one process, 2 000 vehicles",
+            "starts and runs",
+            self.ros2_2000.as_ref().map(|r| match r {
+                Ok(w) => (format!("ran ({w:.1} s)"), String::new(), true),
+                Err(e) => (format!("failed: {e}"), String::new(), false),
+            }),
+            not_run(false, true),
+        );
+        println!("targets (issue 11), measured in this run, side by side with the floor under each");
+        let w: Vec<usize> = (0..4).map(|k| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0)).collect();
+        for r in &rows {
+            println!(
+                "  {:<w0$}  {:<w1$}  {:<w2$}  {:<w3$}  met: {}",
+                r[0],
+                r[1],
+                r[2],
+                r[3],
+                r[4],
+                w0 = w[0],
+                w1 = w[1],
+                w2 = w[2],
+                w3 = w[3]
+            );
+        }
+        println!(
+            "  the paper sweep (< 10 min, aim < 2 min) is timed by `v2x-emu sweep --config config/sweeps/paper.toml`"
+        );
+    }
 }
 
 /// The arithmetic floor of a run with `links` link evaluations: the time one thread

@@ -35,6 +35,7 @@
 mod channel;
 pub mod external;
 mod host;
+pub mod pingpong;
 pub mod wire;
 
 use super::RunResult;
