@@ -363,8 +363,9 @@ struct BenchArgs {
     #[arg(long, value_enum, default_value = "both")]
     transport: BenchTransport,
     /// Add the scale cases: 10 000 vehicles on the direct transport (2 s simulated),
-    /// and 200 / 500 / 1 000 / 2 000 vehicles on ros2 (long: minutes per case; a case
-    /// that cannot start, such as 2 000 nodes above the descriptor limit, is reported).
+    /// 200 / 500 / 1 000 / 2 000 vehicles on ros2 in one process (long: minutes per
+    /// case; a case that cannot start, such as 2 000 nodes above the descriptor limit,
+    /// is reported), and 2 000 vehicles as three processes (5 s simulated).
     #[arg(long)]
     scale: bool,
 }
@@ -1078,7 +1079,12 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                     Err(f) if v > 80 => {
                         println!("{:>8} {:>8} failed: {}", v, r, f.error);
                         if v == 2000 {
-                            m.ros2_2000 = Some(Err(f.error.to_string()));
+                            m.ros2_2000 = Some(Err(match f.error {
+                                ros2::Ros2Error::FdLimit { needed, hard, .. } => {
+                                    format!("needs ~{needed} file descriptors, hard limit {hard}")
+                                }
+                                e => e.to_string(),
+                            }));
                         }
                         last = None;
                         break;
@@ -1159,46 +1165,58 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 walls[1] / walls[0]
             );
         }
-        // The same network as three processes: the channel and two node processes.
-        let (v, r) = (80u32, 250.0);
-        let reference = direct::run(scenario(v, r)?, |_| true);
-        let mut best = f64::INFINITY;
-        let mut last = None;
-        for rep in 0..a.repeat.max(1) {
-            let domain = (domain_id + 200 + rep as u16) % 233;
-            let (wall, s, t) = bench_processes(domain, discovery, v, a.duration, a.seed)?;
-            best = best.min(wall);
-            last = Some((s, t));
+        // The same network as three processes: the channel and two node processes (with
+        // --scale also 2 000 vehicles, which one process cannot hold here: descriptors).
+        println!(
+            "ros2 transport, 3 processes (the channel + 2 node processes, each half the vehicles and 2 RSUs), pace max, best of {}",
+            a.repeat
+        );
+        println!(
+            "{:>8} {:>8} {:>6} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12}",
+            "vehicles", "radius_m", "sim_s", "wall_s", "RTF", "direct_wall", "round_trips", "node_steps", "identical"
+        );
+        let mut cases = vec![(80u32, 250.0, a.duration)];
+        if a.scale {
+            cases.push((2000, 1000.0, 5.0));
         }
-        let (s, t) = last.expect("at least one repetition");
-        let strip = |mut v: serde_json::Value| {
-            let o = v.as_object_mut().expect("object");
-            o.remove("wall_time_s");
-            o.remove("transport");
-            v
-        };
-        let same = strip(s) == strip(serde_json::to_value(Summary::of(&reference))?);
-        println!(
-            "ros2 transport, 3 processes (channel + 2 node processes of 40 vehicles and 2 RSUs each), pace max, {} s simulated, best of {}",
-            a.duration, a.repeat
-        );
-        println!(
-            "{:>8} {:>8} {:>10} {:>12} {:>12} {:>12} {:>12} {:>12}",
-            "vehicles", "radius_m", "wall_s", "RTF", "direct_wall", "round_trips", "node_steps", "identical"
-        );
-        println!(
-            "{:>8} {:>8} {:>10.3} {:>12.2} {:>12.3} {:>12} {:>12} {:>12}",
-            v,
-            r,
-            best,
-            a.duration / best,
-            reference.wall_time_s,
-            t["round_trips"].as_u64().unwrap_or(0),
-            t["steps_sent"].as_u64().unwrap_or(0),
-            if same { "yes" } else { "NO" }
-        );
-        if !same {
-            bail!("the three-process run differs from the direct transport");
+        for (v, r, dur) in cases {
+            let mut c = scenario(v, r)?.config.clone();
+            c.duration_s = dur;
+            let reference = direct::run(Arc::new(Scenario::new(&c)?), |_| true);
+            let mut best = f64::INFINITY;
+            let mut last = None;
+            for rep in 0..a.repeat.max(1) {
+                let domain = (domain_id + 200 + rep as u16 + if v == 80 { 0 } else { 10 }) % 233;
+                let (wall, s, t) = bench_processes(domain, discovery, v, r, dur, a.seed)?;
+                best = best.min(wall);
+                last = Some((s, t));
+            }
+            let (s, t) = last.expect("at least one repetition");
+            let strip = |mut v: serde_json::Value| {
+                let o = v.as_object_mut().expect("object");
+                o.remove("wall_time_s");
+                o.remove("transport");
+                v
+            };
+            let same = strip(s) == strip(serde_json::to_value(Summary::of(&reference))?);
+            println!(
+                "{:>8} {:>8} {:>6} {:>10.3} {:>12.2} {:>12.3} {:>12} {:>12} {:>12}",
+                v,
+                r,
+                dur,
+                best,
+                dur / best,
+                reference.wall_time_s,
+                t["round_trips"].as_u64().unwrap_or(0),
+                t["steps_sent"].as_u64().unwrap_or(0),
+                if same { "yes" } else { "NO" }
+            );
+            if !same {
+                bail!("the three-process run of {v} vehicles differs from the direct transport");
+            }
+            if v == 2000 {
+                m.ros2_2000_split = Some((best, dur));
+            }
         }
     }
     m.print(a.scale, a.transport);
@@ -1221,6 +1239,8 @@ struct Measured {
     ros2_1000: Option<(f64, f64, f64, f64, f64)>,
     /// ros2, 2 000 vehicles: the wall time [s], or why it could not run.
     ros2_2000: Option<Result<f64, String>>,
+    /// ros2, 2 000 vehicles as three processes: (wall [s], simulated [s]).
+    ros2_2000_split: Option<(f64, f64)>,
 }
 
 impl Measured {
@@ -1307,6 +1327,12 @@ impl Measured {
             }),
             not_run(false, true),
         );
+        row(
+            "ros2, 3 processes, 2 000 vehicles",
+            "starts and runs (not a target; one process cannot here)",
+            self.ros2_2000_split.map(|(w, d)| (format!("ran, identical ({w:.0} s per {d} s)"), String::new(), true)),
+            not_run(false, true),
+        );
         println!("targets (issue 11), measured in this run, side by side with the floor under each");
         let w: Vec<usize> = (0..4).map(|k| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0)).collect();
         for r in &rows {
@@ -1381,6 +1407,7 @@ fn bench_processes(
     domain: u16,
     discovery: Discovery,
     vehicles: u32,
+    radius_m: f64,
     duration: f64,
     seed: u64,
 ) -> Result<(f64, serde_json::Value, serde_json::Value)> {
@@ -1400,6 +1427,10 @@ fn bench_processes(
         "channel".into(),
         "--vehicles".into(),
         vehicles.to_string(),
+        "--radius".into(),
+        radius_m.to_string(),
+        "--start-timeout".into(),
+        "300".into(),
         "--duration".into(),
         duration.to_string(),
         "--seed".into(),
