@@ -1133,7 +1133,7 @@ fn cmd_bench(a: BenchArgs) -> Result<()> {
                 bail!("ros2 and direct summaries differ for {v} vehicles at {r} m");
             }
         }
-        println!("rtt_us: a bare DDS round trip on a participant holding as many endpoints as the run (2.5 matched writer/reader pairs per node); floor_s: the direct transport's wall (the model) + node_steps x rtt_us (each step is a message to one node and its answer) + startup_s; x_floor = wall_s / floor_s");
+        println!("rtt_us: a bare DDS round trip on a participant holding as many endpoints as the run (2.5 matched writer/reader pairs per node); floor_s: an estimate of the run without our glue, the direct transport's wall (the model) + node_steps x rtt_us (each step is a message to one node and its answer) + startup_s; the steps of one round trip overlap in part and rtt_us is itself measured, so it can come out above wall_s; x_floor = wall_s / floor_s");
         // The cost of recording on this transport: 80 vehicles with and without --record.
         {
             let sc = scenario(80, 250.0)?;
