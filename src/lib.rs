@@ -1,45 +1,11 @@
-//! v2x-emu: a V2X network emulator for the adaptive CSMA/CA beacon MAC of
-//! "Enhanced V2X Communication Using Game-Theory Based Adaptive MAC Protocols".
+//! The research tooling of v2x-emu over its layer crates: sweeps with their figures and
+//! tidy CSVs, plots, and the output files of a run ([`lab`]); and the thread pool that
+//! evaluates a frame's links side by side when asked ([`links`]).
 //!
-//! Layers, from the bottom:
-//!
-//! * the sans-IO core, free of async runtimes, DDS, wall clocks and OS randomness:
-//!   [`time`], [`rng`], [`phy`], [`propagation`], [`mobility`], [`mac`], [`games`],
-//!   [`node`] (vehicle and RSU machines), [`channel`] (the air), [`metrics`], and the
-//!   indexed event [`queue`] under the engine and the direct driver;
-//! * the [`protocol`] between nodes and the channel, the same on every transport;
-//! * [`config`] and [`scenario`]: TOML in, validated parameters out;
-//! * [`driver`]s that run the machines (direct and ROS 2), [`output`], the [`record`]
-//!   of external inputs and its replay, and the
-//!   research tooling: [`sweep`] and [`plot`].
+//! The layers themselves are crates of their own: `v2x-core` (the sans-IO model, the
+//! protocol and its step coordinator, the direct driver), `v2x-msgs` (the ROS 2 types),
+//! `v2x-ros2` (the DDS transport) and `v2x-record` (recordings, the live view, the input
+//! record). The command line is the binary's (`src/cli/`).
 
-#![warn(missing_docs)]
-// Units are written in brackets, `[dBm]`, `[s]`: they are not intra-doc links.
-#![allow(rustdoc::broken_intra_doc_links)]
-
-pub mod bag;
-pub mod budget;
-pub mod channel;
-pub mod config;
-pub mod dcc;
-pub mod driver;
-pub mod games;
-pub mod live;
-pub mod mac;
-pub mod metrics;
-pub mod mobility;
-pub mod node;
-pub mod output;
-pub mod phy;
-pub mod plot;
-pub mod propagation;
-pub mod protocol;
-pub mod queue;
-pub mod record;
-pub mod rng;
-pub mod ros2;
-pub mod scenario;
-pub mod sps;
-pub mod surface;
-pub mod sweep;
-pub mod time;
+pub mod lab;
+pub mod links;

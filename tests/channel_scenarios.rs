@@ -3,14 +3,14 @@
 //! node's upper MAC would, and the outcome is checked against the model's rules.
 
 use std::sync::Arc;
-use v2x_emu::channel::ChannelEngine;
-use v2x_emu::config::Config;
-use v2x_emu::mobility::Kinematics;
-use v2x_emu::phy::{dbm_to_mw, mw_to_dbm};
-use v2x_emu::propagation::Propagation;
-use v2x_emu::protocol::{Downlink, Frame, FrameKind, NodeId, TxRequest, Uplink};
-use v2x_emu::scenario::Scenario;
-use v2x_emu::time::{SimDuration, SimTime};
+use v2x_core::channel::ChannelEngine;
+use v2x_core::config::Config;
+use v2x_core::mobility::Kinematics;
+use v2x_core::phy::{dbm_to_mw, mw_to_dbm};
+use v2x_core::propagation::Propagation;
+use v2x_core::protocol::{Downlink, Frame, FrameKind, NodeId, TxRequest, Uplink};
+use v2x_core::scenario::Scenario;
+use v2x_core::time::{SimDuration, SimTime};
 
 /// A deterministic NLOS channel with static vehicles at the given positions.
 fn scenario(positions: &[(f64, f64)], los: &str) -> Arc<Scenario> {
@@ -178,7 +178,7 @@ fn without_interference_the_sinr_is_the_snr_and_the_higher_threshold_decides() {
 }
 
 fn sc_noise() -> f64 {
-    v2x_emu::phy::Phy::new(&Config::default().phy).noise_floor_dbm
+    v2x_core::phy::Phy::new(&Config::default().phy).noise_floor_dbm
 }
 
 /// Receiver B at the origin, wanted sender A at 100 m, interferer C placed so that the

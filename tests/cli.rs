@@ -141,8 +141,8 @@ fn config_subcommand_prints_a_complete_file_that_round_trips() {
     let out = bin().args(["config", "--preset", "baseline"]).output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    let c = v2x_emu::config::Config::from_toml_str(&text, "printed").unwrap();
-    assert_eq!(c, v2x_emu::config::Config::preset("baseline").unwrap());
+    let c = v2x_core::config::Config::from_toml_str(&text, "printed").unwrap();
+    assert_eq!(c, v2x_core::config::Config::preset("baseline").unwrap());
     for key in ["[mechanisms]", "adaptive_cw = false", "sinr_threshold_db", "implicit_ack_timeout_ms"] {
         assert!(text.contains(key), "{key}");
     }

@@ -5,12 +5,12 @@
 //! DCC are in `tests/ros2_transport.rs`.)
 
 use std::sync::Arc;
-use v2x_emu::config::{Config, DccAdaptiveConfig, DccReactiveConfig};
-use v2x_emu::dcc::{Limeric, ReactiveDcc};
-use v2x_emu::driver::direct::DirectNetwork;
-use v2x_emu::protocol::{Downlink, NodeId};
-use v2x_emu::scenario::Scenario;
-use v2x_emu::time::{SimDuration, SimTime};
+use v2x_core::config::{Config, DccAdaptiveConfig, DccReactiveConfig};
+use v2x_core::direct::DirectNetwork;
+use v2x_core::policy::dcc::{Limeric, ReactiveDcc};
+use v2x_core::protocol::{Downlink, NodeId};
+use v2x_core::scenario::Scenario;
+use v2x_core::time::{SimDuration, SimTime};
 
 /// `n` static vehicles 2 m apart on a square grid (everyone senses everyone far above
 /// −85 dBm), no RSUs, plain CSMA (fixed CW 15, no retransmissions), the given policy and

@@ -3,13 +3,13 @@
 
 use proptest::prelude::*;
 use std::sync::Arc;
-use v2x_emu::config::Config;
-use v2x_emu::driver::direct;
-use v2x_emu::mobility::{Grid, Manhattan, ManhattanParams};
-use v2x_emu::output::Summary;
-use v2x_emu::rng::{node_rng, Stream};
-use v2x_emu::scenario::Scenario;
-use v2x_emu::time::SimTime;
+use v2x_core::config::Config;
+use v2x_core::direct;
+use v2x_core::mobility::{Grid, Manhattan, ManhattanParams};
+use v2x_core::rng::{node_rng, Stream};
+use v2x_core::scenario::Scenario;
+use v2x_core::time::SimTime;
+use v2x_emu::lab::output::Summary;
 
 fn run(c: &Config) -> Summary {
     let r = direct::run(Arc::new(Scenario::new(c).unwrap()), |_| true);
@@ -88,7 +88,7 @@ proptest! {
     fn vehicles_stay_on_streets_inside_the_circle(seed in any::<u64>(), radius in 70.0f64..1500.0, redraw in any::<bool>()) {
         let mut v = Config::default().vehicles;
         if redraw {
-            v.boundary = v2x_emu::config::BoundaryRule::Redraw;
+            v.boundary = v2x_core::config::BoundaryRule::Redraw;
             v.redraw_speed_at_intersection = true;
         }
         let p = ManhattanParams::new(Grid { radius_m: radius, spacing_m: 60.0 }, &v);

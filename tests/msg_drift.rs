@@ -2,7 +2,7 @@
 //! lists every `.msg` file.
 
 use std::collections::BTreeMap;
-use v2x_emu::ros2::msgs::all_specs;
+use v2x_msgs::all_specs;
 
 fn parse(text: &str) -> Vec<(String, String)> {
     let mut out = Vec::new();

@@ -3,12 +3,12 @@
 //! transport for the implicit-ACK rules.
 
 use std::sync::Arc;
-use v2x_emu::config::Config;
-use v2x_emu::driver::direct;
-use v2x_emu::node::{Rsu, Vehicle};
-use v2x_emu::protocol::{Downlink, Frame, FrameKind, NodeMachine, RxInfo, Uplink};
-use v2x_emu::scenario::Scenario;
-use v2x_emu::time::SimTime;
+use v2x_core::config::Config;
+use v2x_core::direct;
+use v2x_core::node::{Rsu, Vehicle};
+use v2x_core::protocol::{Downlink, Frame, FrameKind, NodeMachine, RxInfo, Uplink};
+use v2x_core::scenario::Scenario;
+use v2x_core::time::SimTime;
 
 fn sc(text: &str) -> Arc<Scenario> {
     Arc::new(Scenario::new(&Config::from_toml_str(text, "test").unwrap()).unwrap())
@@ -126,14 +126,14 @@ fn each_vehicle_runs_its_game_on_its_own_clock_and_redraws_its_phase() {
         let (gens, v) = beacons_in_a_crowd(id, &text, 4.0);
         assert_eq!(v.rate_hz(), 2.0);
         // The switch: the first gap longer than 100 ms.
-        let k = gens.windows(2).position(|w| w[1] - w[0] > v2x_emu::time::SimDuration::from_millis(101)).unwrap();
+        let k = gens.windows(2).position(|w| w[1] - w[0] > v2x_core::time::SimDuration::from_millis(101)).unwrap();
         let (before, after) = (gens[k], gens[k + 1]);
         assert!(before >= s(0.9) && before < s(2.0), "vehicle {id}: switched at {before}");
         assert!(
-            after - before <= v2x_emu::time::SimDuration::from_millis(600),
+            after - before <= v2x_core::time::SimDuration::from_millis(600),
             "the next beacon within the new interval"
         );
-        assert!(gens[k + 1..].windows(2).all(|w| w[1] - w[0] == v2x_emu::time::SimDuration::from_millis(500)));
+        assert!(gens[k + 1..].windows(2).all(|w| w[1] - w[0] == v2x_core::time::SimDuration::from_millis(500)));
         switches.push(before.as_secs_f64());
     }
     switches.sort_by(f64::total_cmp);
@@ -144,9 +144,9 @@ fn each_vehicle_runs_its_game_on_its_own_clock_and_redraws_its_phase() {
     let aligned = format!("{text}\n[rate_game]\nclock = \"aligned\"\non_rate_change = \"keep-phase\"\n");
     for id in 0..5 {
         let (gens, _) = beacons_in_a_crowd(id, &aligned, 3.0);
-        let k = gens.windows(2).position(|w| w[1] - w[0] > v2x_emu::time::SimDuration::from_millis(101)).unwrap();
+        let k = gens.windows(2).position(|w| w[1] - w[0] > v2x_core::time::SimDuration::from_millis(101)).unwrap();
         assert!(gens[k] > s(0.9) && gens[k] <= s(1.0), "vehicle {id}: last 10 Hz beacon in (0.9, 1.0] s");
-        assert_eq!(gens[k + 1] - gens[k], v2x_emu::time::SimDuration::from_millis(500));
+        assert_eq!(gens[k + 1] - gens[k], v2x_core::time::SimDuration::from_millis(500));
     }
 }
 
@@ -166,7 +166,7 @@ fn beacons_follow_the_rate_and_cw_follows_the_density() {
         .filter_map(|u| if let Uplink::Generated { gen_time, .. } = u { Some(*gen_time) } else { None })
         .collect();
     assert_eq!(gens.len(), 10, "10 Hz for the first second");
-    assert!(gens.windows(2).all(|w| w[1] - w[0] == v2x_emu::time::SimDuration::from_millis(100)));
+    assert!(gens.windows(2).all(|w| w[1] - w[0] == v2x_core::time::SimDuration::from_millis(100)));
     assert!(gens[0] < s(0.1), "first beacon within the first interval");
     // The first beacon after the density arrived draws from CW_min' = 15 + 8·3 = 39.
     let backoffs: Vec<u32> =
@@ -223,8 +223,8 @@ fn implicit_ack_cancels_the_retransmission() {
     v.handle_downlink(&Downlink::TxEnded { req_id: req.req_id, t: t1 });
     v.handle_step(t1);
     drain(&mut v);
-    assert_eq!(v.ready().next_event.map(|t| t <= t1 + v2x_emu::time::SimDuration::from_millis(50)), Some(true));
-    let ups = run_timers(&mut v, t1 + v2x_emu::time::SimDuration::from_millis(50));
+    assert_eq!(v.ready().next_event.map(|t| t <= t1 + v2x_core::time::SimDuration::from_millis(50)), Some(true));
+    let ups = run_timers(&mut v, t1 + v2x_core::time::SimDuration::from_millis(50));
     let retx = ups.iter().find_map(|u| if let Uplink::Tx(r) = u { Some(r.clone()) } else { None }).unwrap();
     assert_eq!((retx.frame.msg_id, retx.frame.attempt), (req.frame.msg_id, 1));
 }

@@ -454,7 +454,7 @@ fn colcon_generated_types_import() {
 fn our_type_hashes_are_rosidls() {
     let Some(st) = stack() else { return };
     let mut checked = 0;
-    for spec in v2x_emu::ros2::msgs::all_specs() {
+    for spec in v2x_msgs::all_specs() {
         let share = if spec.package == "v2x_msgs" { st.1.join("install/v2x_msgs/share") } else { st.0.join("share") };
         let path = share.join(spec.package).join("msg").join(format!("{}.json", spec.name));
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -468,7 +468,7 @@ fn our_type_hashes_are_rosidls() {
             .and_then(|h| h["hash_string"].as_str())
             .unwrap_or_else(|| panic!("no hash for {full} in {}", path.display()))
             .to_string();
-        assert_eq!(v2x_emu::ros2::typedesc::rihs01(&full).unwrap(), theirs, "{full}");
+        assert_eq!(v2x_msgs::typedesc::rihs01(&full).unwrap(), theirs, "{full}");
         checked += 1;
     }
     assert!(checked >= 28, "{checked} types checked");

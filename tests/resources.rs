@@ -5,11 +5,11 @@
 use std::path::Path;
 use std::process::{Command, Output};
 use std::sync::Arc;
-use v2x_emu::config::Config;
-use v2x_emu::driver::direct::{self, DirectNetwork};
-use v2x_emu::output::Summary;
-use v2x_emu::scenario::Scenario;
-use v2x_emu::time::SimTime;
+use v2x_core::config::Config;
+use v2x_core::direct::{self, DirectNetwork};
+use v2x_core::scenario::Scenario;
+use v2x_core::time::SimTime;
+use v2x_emu::lab::output::Summary;
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_v2x-emu"))
@@ -113,11 +113,11 @@ fn an_interrupted_run_has_the_metrics_of_a_shorter_complete_run() {
     assert_eq!(reached, SimTime::from_secs_f64(7.0));
     let channel = net.channel;
     let (metrics, stats) = (channel.metrics, channel.stats);
-    let cut = v2x_emu::driver::RunResult {
+    let cut = v2x_core::run::RunResult {
         scenario: sc(12.0),
         metrics,
         stats,
-        transport: v2x_emu::driver::Transport::Direct,
+        transport: v2x_core::run::Transport::Direct,
         wall_time_s: 0.0,
         simulated_s: 7.0,
         partial: true,
@@ -130,7 +130,7 @@ fn an_interrupted_run_has_the_metrics_of_a_shorter_complete_run() {
     let whole = direct::run(sc(7.0), |_| true);
     let (a, b) = (serde_json::to_value(Summary::of(&cut)).unwrap(), serde_json::to_value(Summary::of(&whole)).unwrap());
     let differing: Vec<&String> = a.as_object().unwrap().keys().filter(|k| a[k.as_str()] != b[k.as_str()]).collect();
-    assert_eq!(differing, ["duration_s", "partial", "wall_time_s"], "{a:#}\n{b:#}");
+    assert_eq!(differing, ["duration_s", "partial"], "{a:#}\n{b:#}");
     assert!(b["pairs"]["intended"].as_u64().unwrap() > 1000);
 }
 

@@ -6,12 +6,12 @@
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
-use v2x_emu::config::Config;
-use v2x_emu::driver::direct::{self, DirectNetwork};
-use v2x_emu::output::Summary;
-use v2x_emu::protocol::{Downlink, FrameKind, NodeId};
-use v2x_emu::scenario::Scenario;
-use v2x_emu::time::{SimDuration, SimTime};
+use v2x_core::config::Config;
+use v2x_core::direct::{self, DirectNetwork};
+use v2x_core::protocol::{Downlink, FrameKind, NodeId};
+use v2x_core::scenario::Scenario;
+use v2x_core::time::{SimDuration, SimTime};
+use v2x_emu::lab::output::Summary;
 
 fn scenario(text: &str) -> Arc<Scenario> {
     Arc::new(Scenario::new(&Config::from_toml_str(text, "test").unwrap()).unwrap())

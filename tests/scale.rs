@@ -5,9 +5,9 @@
 use std::path::Path;
 use std::process::Command;
 use std::sync::Arc;
-use v2x_emu::config::Config;
-use v2x_emu::driver::direct::DirectNetwork;
-use v2x_emu::scenario::Scenario;
+use v2x_core::config::Config;
+use v2x_core::direct::DirectNetwork;
+use v2x_core::scenario::Scenario;
 
 fn scenario(vehicles: u32, radius_m: f64, duration_s: f64) -> Arc<Scenario> {
     let mut c = Config::default();
@@ -36,7 +36,9 @@ fn one_and_two_link_threads_give_the_same_downlinks() {
     let parallel = pool.install(|| {
         let mut net = DirectNetwork::new(sc.clone()).trace();
         // Every frame's links in chunks on the two threads.
-        net.channel.set_parallel_links(Some(1));
+        let links: std::sync::Arc<dyn v2x_core::channel::LinkPool> =
+            std::sync::Arc::new(v2x_emu::links::RayonLinks { threads: 2 });
+        net.channel.set_parallel_links(Some((links, 1)));
         net.run_until_end(|_| true);
         trace(net)
     });
@@ -67,7 +69,7 @@ fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
 #[test]
 fn run_with_one_and_two_link_threads_writes_the_same_bytes() {
     // 404 nodes: above the parallel threshold, so `--link-threads 2` splits the links.
-    const { assert!(404 >= v2x_emu::channel::PARALLEL_MIN_NODES) };
+    const { assert!(404 >= v2x_core::channel::PARALLEL_MIN_NODES) };
     let tmp = tempfile::tempdir().expect("tmp");
     let mut outs = Vec::new();
     for threads in [1, 2] {
@@ -131,10 +133,10 @@ fn ten_thousand_vehicles_are_estimated_to_fit_and_run() {
     // rolling density estimates): the estimate no longer refuses 10 000 vehicles, and
     // the first 20 ms run. (Peak memory is measured by `bench --scale`.)
     let sc = scenario(10_000, 3162.0, 2.0);
-    let est = v2x_emu::budget::estimate(&sc, v2x_emu::budget::Hosting::Direct);
+    let est = v2x_core::budget::estimate(&sc, v2x_core::budget::Hosting::Direct);
     // Conservative (every pair of an open beacon delivered), yet below the 18 GB a 24 GB host allows.
     assert!(est.total() < 16_000_000_000, "{}", est.describe());
     let mut net = DirectNetwork::new(sc.clone());
-    net.run_until(v2x_emu::time::SimTime::from_secs_f64(0.02), |_| true);
+    net.run_until(v2x_core::time::SimTime::from_secs_f64(0.02), |_| true);
     assert!(net.channel.metrics.frames.transmitted > 100);
 }

@@ -6,10 +6,10 @@
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
-use v2x_emu::config::Config;
-use v2x_emu::driver::direct::{self, DirectNetwork};
-use v2x_emu::protocol::Downlink;
-use v2x_emu::scenario::Scenario;
+use v2x_core::config::Config;
+use v2x_core::direct::{self, DirectNetwork};
+use v2x_core::protocol::Downlink;
+use v2x_core::scenario::Scenario;
 
 fn scenario(positions: &[(f64, f64)], extra: &str, duration_s: f64, seed: u64) -> Arc<Scenario> {
     let ps: Vec<String> = positions.iter().map(|(x, y)| format!("[{x}, {y}]")).collect();
@@ -87,7 +87,7 @@ fn hidden_ues_collide_at_the_rate_the_selection_rule_predicts() {
     // Each overlap loses both beacons at B (0 dB SINR).
     let extra = "[mac]\nkind = \"cv2x-sps\"\n[mac.sps]\np_keep = 0.0\n";
     let sc = scenario(&[(-6.0, 0.0), (0.0, 0.0), (6.0, 0.0)], extra, 20_000.0, 8);
-    let mut c = sc.config.clone();
+    let mut c = sc.config().clone();
     c.propagation.nlos_exponent = 8.0;
     let sc = Arc::new(Scenario::new(&c).unwrap());
     let r = direct::run(sc, |_| true);

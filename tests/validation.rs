@@ -18,10 +18,10 @@
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
-use v2x_emu::config::Config;
-use v2x_emu::driver::direct::{self, DirectNetwork};
-use v2x_emu::protocol::Downlink;
-use v2x_emu::scenario::Scenario;
+use v2x_core::config::Config;
+use v2x_core::direct::{self, DirectNetwork};
+use v2x_core::protocol::Downlink;
+use v2x_core::scenario::Scenario;
 
 fn scenario(text: &str) -> Arc<Scenario> {
     Arc::new(Scenario::new(&Config::from_toml_str(text, "validation").unwrap()).unwrap())

@@ -3,10 +3,10 @@
 //! panic or an allocation the input does not pay for.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
-use v2x_emu::ros2::msgs;
+use v2x_msgs;
 
 fn decode<T: serde::de::DeserializeOwned>(b: &[u8]) -> Option<T> {
-    v2x_emu::ros2::cdr_from_le_bytes::<T>(b).ok()
+    v2x_msgs::cdr::from_le_bytes::<T>(b).ok()
 }
 
 fuzz_target!(|data: &[u8]| {
@@ -39,8 +39,8 @@ fuzz_target!(|data: &[u8]| {
         }
         2 => {
             if let Some(m) = decode::<msgs::Scenario>(b) {
-                if let Ok(c) = serde_json::from_str::<v2x_emu::config::Config>(&m.config_json) {
-                    let _ = v2x_emu::scenario::Scenario::new(&c);
+                if let Ok(c) = serde_json::from_str::<v2x_core::config::Config>(&m.config_json) {
+                    let _ = v2x_core::scenario::Scenario::new(&c);
                 }
             }
         }
@@ -50,19 +50,19 @@ fuzz_target!(|data: &[u8]| {
         }
         4 => {
             if let Some(m) = decode::<msgs::Payload>(b) {
-                let _ = v2x_emu::driver::ros2::external::payload_input(&m, 1500);
+                let _ = v2x_ros2::external::payload_input(&m, 1500);
             }
         }
         5 => {
             if let Some(m) = decode::<msgs::Odometry>(b) {
                 let v = vehicle();
-                let _ = v2x_emu::driver::ros2::external::odometry_input(&v, &m);
+                let _ = v2x_ros2::external::odometry_input(&v, &m);
             }
         }
         6 => {
             if let Some(m) = decode::<msgs::PoseStamped>(b) {
                 let v = vehicle();
-                let _ = v2x_emu::driver::ros2::external::pose_stamped_input(&v, &m, Some((0.0, 0.0, 0.0)));
+                let _ = v2x_ros2::external::pose_stamped_input(&v, &m, Some((0.0, 0.0, 0.0)));
             }
         }
         _ => {
@@ -72,11 +72,11 @@ fuzz_target!(|data: &[u8]| {
     }
 });
 
-fn vehicle() -> v2x_emu::config::ExternalVehicle {
-    v2x_emu::config::ExternalVehicle {
+fn vehicle() -> v2x_core::config::ExternalVehicle {
+    v2x_core::config::ExternalVehicle {
         id: "ego".into(),
         pose_topic: None,
-        pose_type: v2x_emu::config::PoseType::Odometry,
+        pose_type: v2x_core::config::PoseType::Odometry,
         offset_x_m: 10.0,
         offset_y_m: -5.0,
         yaw_rad: 0.3,

@@ -5,11 +5,11 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let Ok(c) = v2x_emu::config::Config::from_toml_str(text, "fuzz") else { return };
-    if let Ok(sc) = v2x_emu::scenario::Scenario::new(&c) {
-        let _ = v2x_emu::budget::estimate(&sc, v2x_emu::budget::Hosting::Ros2 { hosted: sc.nodes() });
+    let Ok(c) = v2x_core::config::Config::from_toml_str(text, "fuzz") else { return };
+    if let Ok(sc) = v2x_core::scenario::Scenario::new(&c) {
+        let _ = v2x_core::budget::estimate(&sc, v2x_core::budget::Hosting::Ros2 { hosted: sc.nodes() });
         // The scenario serialises back and parses to the same configuration.
-        let again = toml::to_string(&c).map(|t| v2x_emu::config::Config::from_toml_str(&t, "again"));
+        let again = toml::to_string(&c).map(|t| v2x_core::config::Config::from_toml_str(&t, "again"));
         assert!(matches!(again, Ok(Ok(ref d)) if *d == c), "round trip");
     }
 });

@@ -5,12 +5,12 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    let c = v2x_emu::config::Config::from_toml_str("duration_s = 3.0\n[vehicles]\ncount = 2\n[[vehicles.external]]\nid = \"ego\"\n", "fuzz")
+    let c = v2x_core::config::Config::from_toml_str("duration_s = 3.0\n[vehicles]\ncount = 2\n[[vehicles.external]]\nid = \"ego\"\n", "fuzz")
         .expect("valid");
-    let sc = v2x_emu::scenario::Scenario::new(&c).expect("valid");
-    if let Ok((inputs, end, partial)) = v2x_emu::record::parse(&sc, text) {
-        let again = v2x_emu::record::render(&sc, &inputs, end, partial);
-        let back = v2x_emu::record::parse(&sc, &again).expect("a rendered record parses");
+    let sc = v2x_core::scenario::Scenario::new(&c).expect("valid");
+    if let Ok((inputs, end, partial)) = v2x_record::inputs::parse(&sc, text) {
+        let again = v2x_record::inputs::render(&sc, &inputs, end, partial);
+        let back = v2x_record::inputs::parse(&sc, &again).expect("a rendered record parses");
         assert_eq!(back.0, inputs);
     }
 });

@@ -4,10 +4,10 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use std::sync::Arc;
-use v2x_emu::channel::ChannelEngine;
-use v2x_emu::mobility::Kinematics;
-use v2x_emu::protocol::{ExternalInput, Frame, FrameKind, NodeState, SpsGrant, TxRequest, Uplink};
-use v2x_emu::time::{SimDuration, SimTime};
+use v2x_core::channel::ChannelEngine;
+use v2x_core::mobility::Kinematics;
+use v2x_core::protocol::{ExternalInput, Frame, FrameKind, NodeState, SpsGrant, TxRequest, Uplink};
+use v2x_core::time::{SimDuration, SimTime};
 
 struct Bytes<'a>(&'a [u8]);
 impl Bytes<'_> {
@@ -51,8 +51,8 @@ fn frame(b: &mut Bytes) -> Option<Frame> {
 
 fuzz_target!(|data: &[u8]| {
     let text = "duration_s = 5.0\n[vehicles]\ncount = 6\n[[vehicles.external]]\nid = \"ego\"\n";
-    let c = v2x_emu::config::Config::from_toml_str(text, "fuzz").expect("valid");
-    let sc = Arc::new(v2x_emu::scenario::Scenario::new(&c).expect("valid"));
+    let c = v2x_core::config::Config::from_toml_str(text, "fuzz").expect("valid");
+    let sc = Arc::new(v2x_core::scenario::Scenario::new(&c).expect("valid"));
     let mut ch = ChannelEngine::new(sc.clone());
     let mut b = Bytes(data);
     let mut now = SimTime::ZERO;

@@ -1,0 +1,171 @@
+//! Membership: every node announces itself (a hello on `/v2x/uplink`) from its own
+//! writer, for this run; the channel binds each node to the writer of its first hello
+//! and refuses, on `/v2x/membership`, an id outside the scenario, a second process for
+//! a bound node, and an announcement after the start. Uplinks are then accepted only
+//! from a node's own writer.
+
+use super::liveness::Liveness;
+use super::{ChannelSide, UplinkStream};
+use crate::wire;
+use crate::{Ros2Error, TransportStats};
+use futures::StreamExt;
+use ros2_client::Gid;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+use v2x_core::config::PoseType;
+use v2x_core::protocol::NodeId;
+use v2x_msgs as msgs;
+
+impl ChannelSide {
+    /// Wait until every node of the scenario is bound and its process beats. An
+    /// external vehicle announces itself once its first pose is there: it may take up
+    /// to `external.first_pose_timeout_s`.
+    pub(super) async fn await_members(
+        &mut self,
+        up_stream: &mut UplinkStream<'_>,
+        live: &Liveness,
+        stop: &AtomicBool,
+        stats: &mut TransportStats,
+    ) -> Result<(), Ros2Error> {
+        let n = self.sc.nodes();
+        let externals = self.sc.vehicles > self.sc.emulated;
+        let first_pose = Duration::from_secs_f64(self.sc.external.first_pose_timeout_s);
+        let wait = if externals { self.opts.start_timeout.max(first_pose) } else { self.opts.start_timeout };
+        let deadline = Instant::now() + wait;
+        loop {
+            let missing: Vec<NodeId> =
+                (0..n).filter(|&i| self.peers[i as usize].gid.is_none() || !self.node_alive(live, i)).collect();
+            if missing.is_empty() {
+                return Ok(());
+            }
+            let left = deadline.saturating_duration_since(Instant::now());
+            if left.is_zero() || stop.load(Ordering::Relaxed) {
+                if missing.iter().all(|&i| self.sc.is_external(i)) && !stop.load(Ordering::Relaxed) {
+                    return Err(self.no_first_pose(&missing));
+                }
+                return Err(Ros2Error::Startup {
+                    run_id: self.run_id.clone(),
+                    missing: wire::name_list(&self.sc, missing),
+                    timeout_s: wait.as_secs_f64(),
+                });
+            }
+            match tokio::time::timeout(left.min(Duration::from_millis(100)), up_stream.next()).await {
+                Ok(Some(Ok((m, info)))) => self.hello(&m, info.publisher_gid(), false, stats).await,
+                Ok(Some(Err(_))) => stats.malformed += 1,
+                Ok(None) => return Ok(()),
+                Err(_) => {}
+            }
+        }
+    }
+
+    /// Every node missing is an external vehicle: their stacks sent no first pose.
+    fn no_first_pose(&self, missing: &[NodeId]) -> Ros2Error {
+        let vehicles: Vec<String> = missing
+            .iter()
+            .map(|&i| {
+                let e = &self.sc.external.vehicles[(i - self.sc.emulated) as usize];
+                let ty = match e.pose_type {
+                    PoseType::Odometry => "nav_msgs/msg/Odometry",
+                    PoseType::PoseStamped => "geometry_msgs/msg/PoseStamped",
+                };
+                format!("{} (on {}, {ty})", e.id, e.pose_topic())
+            })
+            .collect();
+        Ros2Error::NoFirstPose {
+            run_id: self.run_id.clone(),
+            vehicles: vehicles.join(", "),
+            timeout_s: self.sc.external.first_pose_timeout_s,
+        }
+    }
+
+    /// A hello (or a late one, once running): bind the node to the hello's writer, or
+    /// refuse it on `/v2x/membership` saying why.
+    pub(super) async fn hello(&mut self, m: &msgs::Uplink, gid: Gid, running: bool, stats: &mut TransportStats) {
+        if m.kind != 0 {
+            return;
+        }
+        if m.run_id != self.run_id {
+            stats.other_run += 1;
+            if wire::noisy(stats.other_run) {
+                tracing::info!(
+                    "announcement of node {} for run {:?} ignored (this run is {})",
+                    m.node,
+                    m.run_id,
+                    self.run_id
+                );
+            }
+            return;
+        }
+        let n = self.sc.nodes();
+        let reason = match self.peers.get(m.node as usize) {
+            None => Some(format!(
+                "node id {} is not in this scenario ({} vehicles, {} RSUs: ids 0..{})",
+                m.node,
+                self.sc.vehicles,
+                self.sc.rsus,
+                n.saturating_sub(1)
+            )),
+            Some(p) if p.expected.is_some_and(|e| e != gid) => {
+                stats.foreign_writer += 1;
+                None
+            }
+            Some(p) => match p.gid {
+                Some(g) if g == gid => None,
+                Some(_) => Some(format!("{} is already hosted by another process", p.name)),
+                None if running => Some(format!("{} announced itself after the run started", p.name)),
+                None => None,
+            },
+        };
+        match reason {
+            Some(reason) => {
+                stats.refused += 1;
+                tracing::warn!(run = %self.run_id, "announcement refused: {reason}");
+                let msg = msgs::Membership {
+                    run_id: self.run_id.clone(),
+                    node: m.node,
+                    writer: gid.as_bytes()[..16].to_vec(),
+                    reason,
+                };
+                let _ = self.ends.membership_pub.async_publish(msg).await;
+            }
+            None => {
+                if let Some(p) = self.peers.get_mut(m.node as usize) {
+                    if p.gid.is_none() && p.expected.is_none_or(|e| e == gid) {
+                        p.gid = Some(gid);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The node id of an uplink if it comes from that node's own writer, for this run.
+    pub(super) fn accept_writer(&self, m: &msgs::Uplink, gid: Gid, stats: &mut TransportStats) -> Option<NodeId> {
+        let Some(p) = self.peers.get(m.node as usize) else {
+            stats.unknown_node += 1;
+            if wire::noisy(stats.unknown_node) {
+                tracing::warn!("uplink from unknown node id {} dropped ({} so far)", m.node, stats.unknown_node);
+            }
+            return None;
+        };
+        if p.gid != Some(gid) {
+            if m.run_id != self.run_id {
+                stats.other_run += 1;
+                return None;
+            }
+            stats.foreign_writer += 1;
+            if wire::noisy(stats.foreign_writer) {
+                tracing::warn!(
+                    "uplink claiming to be {} from a foreign writer dropped ({} so far)",
+                    p.name,
+                    stats.foreign_writer
+                );
+            }
+            return None;
+        }
+        if m.run_id != self.run_id {
+            stats.other_run += 1;
+            return None;
+        }
+        Some(m.node)
+    }
+}
