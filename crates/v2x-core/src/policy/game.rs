@@ -1,15 +1,7 @@
 //! The vehicle beacon-rate game (paper Algorithm 1), a non-cooperative best response
-//! over a discrete set of rates, and the fixed rate it falls back to.
+//! over a discrete set of rates.
 
 use crate::config::RateGameConfig;
-
-/// Chooses a vehicle's beacon rate from its density estimate.
-pub trait RatePolicy {
-    /// The rate to use from now on [Hz], given N_est and the current rate [Hz].
-    fn choose(&self, n_est: u32, current_hz: f64) -> f64;
-    /// A short name for outputs.
-    fn name(&self) -> &'static str;
-}
 
 /// The paper's utility U(R) = w_f·R − w_c·R·(N_est/N_scale)^e, best response over the
 /// candidate set; ties keep the current rate.
@@ -37,14 +29,9 @@ impl PaperRateGame {
         let density = n_est as f64 / self.n_scale;
         self.w_f * rate_hz - self.w_c * rate_hz * density.powf(self.exponent)
     }
-    /// The density at which every rate has the same utility: N_scale·(w_f/w_c)^(1/e).
-    pub fn switch_density(&self) -> f64 {
-        self.n_scale * (self.w_f / self.w_c).powf(1.0 / self.exponent)
-    }
-}
-
-impl RatePolicy for PaperRateGame {
-    fn choose(&self, n_est: u32, current_hz: f64) -> f64 {
+    /// The best response to density `n_est`: the rate to use from now on [Hz];
+    /// ties keep `current_hz`.
+    pub fn choose(&self, n_est: u32, current_hz: f64) -> f64 {
         let mut best = current_hz;
         let mut best_u = self.utility(current_hz, n_est);
         for &r in &self.rates_hz {
@@ -56,21 +43,9 @@ impl RatePolicy for PaperRateGame {
         }
         best
     }
-    fn name(&self) -> &'static str {
-        "paper-game"
-    }
-}
-
-/// A fixed rate (the game switched off).
-#[derive(Debug, Clone, Copy)]
-pub struct FixedRate;
-
-impl RatePolicy for FixedRate {
-    fn choose(&self, _n_est: u32, current_hz: f64) -> f64 {
-        current_hz
-    }
-    fn name(&self) -> &'static str {
-        "fixed"
+    /// The density at which every rate has the same utility: N_scale·(w_f/w_c)^(1/e).
+    pub fn switch_density(&self) -> f64 {
+        self.n_scale * (self.w_f / self.w_c).powf(1.0 / self.exponent)
     }
 }
 
@@ -93,6 +68,5 @@ mod tests {
         }
         // 5 Hz is never a best response.
         assert!((0..500).all(|n| g.choose(n, 10.0) != 5.0 && g.choose(n, 2.0) != 5.0));
-        assert_eq!(FixedRate.choose(80, 10.0), 10.0);
     }
 }

@@ -13,6 +13,18 @@
 //!   within a latency budget.
 //! * PRR by distance, CBR (−85 dBm, per window: mean, p95, max), inter-packet gap, peak
 //!   age of information, and the outcome of every (frame, receiver) reception.
+//!
+//! [`Metrics`] takes the channel's events here; what it reports (the summary's figures,
+//! the CSVs' rows) is in [`report`], the record types in [`counts`], and the delay
+//! histograms in [`histogram`].
+
+mod counts;
+mod histogram;
+mod report;
+
+pub use counts::{DelayStats, DropCauses, ExternalCounts, FrameCounts, PairCounts, ReceptionCounts};
+pub use histogram::Histogram;
+pub use report::{NodeRow, PrrRow, StateRow};
 
 use crate::protocol::{ExternalInput, Frame, FrameKind, NodeId, NodeState};
 use crate::scenario::Scenario;
@@ -41,104 +53,19 @@ pub enum RxOutcome {
     Decoded,
 }
 
-/// A fixed-resolution histogram of durations with exact count and sum.
-#[derive(Debug, Clone)]
-pub struct Histogram {
-    res_ns: u64,
-    bins: Vec<u64>,
-    overflow: u64,
-    count: u64,
-    sum_ns: u128,
-    max_ns: u64,
-}
-
-impl Histogram {
-    /// At most this many bins: a longer range gets a coarser resolution.
-    pub const MAX_BINS: u64 = 1 << 20;
-
-    /// Bins of `res` up to `max` (longer values go to an overflow bin); the resolution
-    /// is coarsened to keep at most [`Histogram::MAX_BINS`] bins (8 MiB).
-    pub fn new(res: SimDuration, max: SimDuration) -> Histogram {
-        let res_ns = res.as_nanos().max(1).max(max.as_nanos().div_ceil(Self::MAX_BINS - 1));
-        let n = (max.as_nanos() / res_ns + 1) as usize;
-        Histogram { res_ns, bins: vec![0; n], overflow: 0, count: 0, sum_ns: 0, max_ns: 0 }
-    }
-    /// Add one value.
-    pub fn add(&mut self, d: SimDuration) {
-        let ns = d.as_nanos();
-        let b = (ns / self.res_ns) as usize;
-        match self.bins.get_mut(b) {
-            Some(c) => *c += 1,
-            None => self.overflow += 1,
-        }
-        self.count += 1;
-        self.sum_ns += ns as u128;
-        self.max_ns = self.max_ns.max(ns);
-    }
-    /// Its resolution [ns].
-    pub fn resolution_ns(&self) -> u64 {
-        self.res_ns
-    }
-    /// Values added.
-    pub fn count(&self) -> u64 {
-        self.count
-    }
-    /// Exact mean [s] (0 if empty).
-    pub fn mean_s(&self) -> f64 {
-        if self.count == 0 {
-            0.0
-        } else {
-            (self.sum_ns as f64 / self.count as f64) * 1e-9
-        }
-    }
-    /// The `q` quantile as the upper edge of its bin [s] (0 if empty).
-    pub fn quantile_s(&self, q: f64) -> f64 {
-        if self.count == 0 {
-            return 0.0;
-        }
-        let target = ((q * self.count as f64).ceil() as u64).clamp(1, self.count);
-        let mut acc = 0;
-        for (i, &c) in self.bins.iter().enumerate() {
-            acc += c;
-            if acc >= target {
-                return ((i as u64 + 1) * self.res_ns).min(self.max_ns) as f64 / 1e9;
-            }
-        }
-        self.max_ns as f64 / 1e9
-    }
-    /// The CDF at 0, step, 2·step, … (`points` values) in one pass over the bins.
-    pub fn cdf_steps(&self, step_ns: u64, points: u64) -> Vec<f64> {
-        let mut out = Vec::with_capacity(points as usize);
-        let (mut acc, mut bin) = (0u64, 0usize);
-        for k in 0..points {
-            let last = ((k * step_ns) / self.res_ns) as usize;
-            while bin <= last && bin < self.bins.len() {
-                acc += self.bins[bin];
-                bin += 1;
-            }
-            out.push(if self.count == 0 { 0.0 } else { acc as f64 / self.count as f64 });
-        }
-        out
-    }
-
-    /// Fraction of values at or below `d`.
-    pub fn cdf_at(&self, d: SimDuration) -> f64 {
-        if self.count == 0 {
-            return 0.0;
-        }
-        let last = (d.as_nanos() / self.res_ns) as usize;
-        let below: u64 = self.bins.iter().take(last.saturating_add(1).min(self.bins.len())).sum();
-        below as f64 / self.count as f64
-    }
-}
-
 /// Pair states: 0 = not intended (the origin itself); the rest in order of precedence.
 const P_NONE: u8 = 1;
+
 const P_BELOW_SNR: u8 = 2;
+
 const P_HALF_DUPLEX: u8 = 3;
+
 const P_RECEIVER_BUSY: u8 = 4;
+
 const P_SINR: u8 = 5;
+
 const P_DELIVERED: u8 = 6;
+
 /// Flag: the receiver was within the awareness range of the sender at generation.
 const IN_RANGE: u8 = 0x80;
 
@@ -174,106 +101,6 @@ struct BusyMeter {
     since: Option<SimTime>,
     total_ns: u64,
     windows: Vec<u64>,
-}
-
-/// Why (beacon, receiver) pairs were lost: one cause per lost pair, so the causes add
-/// up to `pairs.lost` [pairs].
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
-pub struct DropCauses {
-    /// No copy reaching the receiver was strong enough to be decoded even alone.
-    pub below_snr: u64,
-    /// The best copy found the receiver transmitting.
-    pub half_duplex: u64,
-    /// The best copy found the receiver locked on another frame.
-    pub receiver_busy: u64,
-    /// The best copy was received but interference kept its SINR below the threshold.
-    pub sinr_collision: u64,
-    /// The beacon went on air but no copy reached the receiver by the deadline.
-    pub late: u64,
-    /// The beacon never went on air (superseded by a newer one).
-    pub never_sent: u64,
-}
-
-impl DropCauses {
-    /// Sum of every cause [pairs].
-    pub fn total(&self) -> u64 {
-        self.below_snr + self.half_duplex + self.receiver_busy + self.sinr_collision + self.late + self.never_sent
-    }
-}
-
-/// Outcomes of (frame, receiver) receptions, every frame at every other node.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
-pub struct ReceptionCounts {
-    /// Decoded.
-    pub decoded: u64,
-    /// Too weak to be decoded even alone.
-    pub below_snr: u64,
-    /// Receiver transmitting.
-    pub half_duplex: u64,
-    /// Receiver locked on another frame.
-    pub receiver_busy: u64,
-    /// SINR below the threshold.
-    pub sinr_collision: u64,
-}
-
-impl ReceptionCounts {
-    fn add(&mut self, o: RxOutcome) {
-        match o {
-            RxOutcome::Decoded => self.decoded += 1,
-            RxOutcome::BelowSnr => self.below_snr += 1,
-            RxOutcome::HalfDuplex => self.half_duplex += 1,
-            RxOutcome::ReceiverBusy => self.receiver_busy += 1,
-            RxOutcome::SinrCollision => self.sinr_collision += 1,
-            RxOutcome::Own | RxOutcome::Locked => {}
-        }
-    }
-    /// Receptions counted [receptions].
-    pub fn total(&self) -> u64 {
-        self.decoded + self.below_snr + self.half_duplex + self.receiver_busy + self.sinr_collision
-    }
-}
-
-/// One row of `nodes.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct NodeRow {
-    /// Node name.
-    pub node: String,
-    /// `vehicle` or `rsu`.
-    pub kind: &'static str,
-    /// Frames it put on air [frames].
-    pub transmitted: u64,
-    /// Frames it decoded [frames].
-    pub decoded: u64,
-    /// Frames too weak to decode even alone [frames].
-    pub below_snr: u64,
-    /// Frames missed while it was transmitting [frames].
-    pub half_duplex: u64,
-    /// Frames missed while locked on another [frames].
-    pub receiver_busy: u64,
-    /// Frames lost to SINR below the threshold [frames].
-    pub sinr_collision: u64,
-    /// Its channel busy ratio over [warmup, end) (empty for an empty span).
-    pub cbr: Option<f64>,
-}
-
-/// Frame counts.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
-pub struct FrameCounts {
-    /// Frames put on air (all kinds).
-    pub transmitted: u64,
-    /// (frame, receiver) pairs decoded.
-    pub decoded: u64,
-    /// (frame, receiver) pairs lost to overlapping frames: SINR collisions and
-    /// receivers busy on another frame.
-    pub collisions: u64,
-    /// First transmissions of beacons.
-    pub beacons: u64,
-    /// Retransmissions.
-    pub retransmissions: u64,
-    /// RSU relays.
-    pub relays: u64,
-    /// Application payloads of external vehicles (not beacons: outside the BLR).
-    pub payloads: u64,
 }
 
 /// The last fresh information of every (receiver, origin) pair: (reception instant,
@@ -359,134 +186,22 @@ pub struct Metrics {
     external: Vec<ExternalCounts>,
 }
 
-/// What one external vehicle's stack did in a run, from the inputs applied.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
-pub struct ExternalCounts {
-    /// Poses applied [poses].
-    pub poses: u64,
-    /// Largest gap between successive poses, the end of the run included [s].
-    pub max_pose_gap_s: f64,
-    /// Gaps longer than `external.stale_after_s` (the pose went stale) [gaps].
-    pub stale_episodes: u64,
-    /// Time spent stale: the excess of those gaps over `stale_after_s` [s].
-    pub stale_s: f64,
-    /// Payloads the stack handed to the vehicle [payloads].
-    pub payloads_received: u64,
-    /// Payloads dropped because the vehicle's queue was full [payloads].
-    pub payloads_dropped: u64,
-    /// Payload frames put on air [frames].
-    pub payloads_sent: u64,
-    /// Decodes of its payload frames, over every receiver [receptions].
-    pub payload_receptions: u64,
-    #[serde(skip)]
-    last_pose: Option<SimTime>,
-}
-
-impl ExternalCounts {
-    fn gap(&mut self, gap: SimDuration, stale_after: SimDuration) {
-        self.max_pose_gap_s = self.max_pose_gap_s.max(gap.as_secs_f64());
-        if gap > stale_after {
-            self.stale_episodes += 1;
-            self.stale_s += SimDuration(gap.0 - stale_after.0).as_secs_f64();
+fn add_busy(m: &mut BusyMeter, s: SimTime, e: SimTime, warmup: SimTime, end: SimTime, window: SimDuration) {
+    let (a, b) = (s.max(warmup), e.min(end));
+    if b > a {
+        m.total_ns += (b - a).as_nanos();
+    }
+    let w = window.as_nanos().max(1);
+    let (mut t, e) = (s.as_nanos(), e.min(end).as_nanos());
+    while t < e {
+        let k = (t / w) as usize;
+        let next = ((k as u64 + 1) * w).min(e);
+        if m.windows.len() <= k {
+            m.windows.resize(k + 1, 0);
         }
+        m.windows[k] += next - t;
+        t = next;
     }
-}
-
-/// Mean and percentiles of a delay [s].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct DelayStats {
-    /// Mean [s].
-    pub mean: f64,
-    /// Median [s].
-    pub p50: f64,
-    /// 85th percentile [s].
-    pub p85: f64,
-    /// 95th percentile [s].
-    pub p95: f64,
-    /// 99th percentile [s].
-    pub p99: f64,
-}
-
-impl DelayStats {
-    fn of(h: &Histogram) -> DelayStats {
-        DelayStats {
-            mean: h.mean_s(),
-            p50: h.quantile_s(0.50),
-            p85: h.quantile_s(0.85),
-            p95: h.quantile_s(0.95),
-            p99: h.quantile_s(0.99),
-        }
-    }
-}
-
-/// Pair counts behind a BLR.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
-pub struct PairCounts {
-    /// Beacons evaluated (generated in [warmup, end − deadline]).
-    pub beacons_evaluated: u64,
-    /// Intended (beacon, receiver) pairs.
-    pub intended: u64,
-    /// Delivered by the deadline.
-    pub delivered: u64,
-    /// Delivered within the latency budget.
-    pub delivered_in_budget: u64,
-    /// Lost.
-    pub lost: u64,
-}
-
-impl PairCounts {
-    /// lost / intended, `None` when no pair was intended.
-    pub fn blr(&self) -> Option<f64> {
-        (self.intended > 0).then(|| self.lost as f64 / self.intended as f64)
-    }
-    /// delivered within the latency budget / intended, `None` when no pair was intended.
-    pub fn prr_within_budget(&self) -> Option<f64> {
-        (self.intended > 0).then(|| self.delivered_in_budget as f64 / self.intended as f64)
-    }
-}
-
-/// One row of `prr_distance.csv`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct PrrRow {
-    /// Bin start [m].
-    pub distance_from_m: f64,
-    /// Bin end [m].
-    pub distance_to_m: f64,
-    /// Receptions attempted (vehicle beacon transmissions × vehicle receivers).
-    pub attempts: u64,
-    /// Decoded.
-    pub received: u64,
-    /// received / attempts.
-    pub prr: f64,
-}
-
-/// One row of `timeseries.csv`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct StateRow {
-    /// Sample instant [s].
-    pub t_s: f64,
-    /// Node name.
-    pub node: String,
-    /// `vehicle` or `rsu`.
-    pub kind: &'static str,
-    /// N_est [nodes].
-    pub n_est: u32,
-    /// Contention window [slots].
-    pub cw: u32,
-    /// Beacon rate [Hz].
-    pub beacon_rate_hz: f64,
-    /// Transmit power [dBm].
-    pub tx_power_dbm: f64,
-    /// Queue length [frames].
-    pub queue_len: u32,
-    /// Cumulative frames dropped by the node [frames].
-    pub dropped: u32,
-    /// Channel busy ratio at the node over the preceding window (empty at t < window).
-    pub cbr: Option<f64>,
-    /// Position at the sample instant [m].
-    pub x_m: f64,
-    /// Position at the sample instant [m].
-    pub y_m: f64,
 }
 
 impl Metrics {
@@ -853,247 +568,6 @@ impl Metrics {
                 e.gap(end.saturating_since(last), stale_after);
             }
         }
-    }
-
-    /// Counts behind the area-wide BLR (every other vehicle an intended receiver).
-    pub fn pairs(&self) -> PairCounts {
-        PairCounts { lost: self.pairs.intended - self.pairs.delivered, ..self.pairs }
-    }
-
-    /// Counts behind the awareness-range BLR.
-    pub fn awareness_pairs(&self) -> PairCounts {
-        PairCounts { lost: self.awareness.intended - self.awareness.delivered, ..self.awareness }
-    }
-
-    /// The awareness range [m] (None: unlimited).
-    pub fn awareness_range_m(&self) -> Option<f64> {
-        self.awareness_m
-    }
-
-    /// Area-wide BLR = lost / intended; `None` if no pair was intended.
-    pub fn blr(&self) -> Option<f64> {
-        self.pairs().blr()
-    }
-
-    /// Delay statistics of delivered pairs.
-    pub fn delay_stats(&self) -> DelayStats {
-        DelayStats::of(&self.delay)
-    }
-
-    /// Inter-packet gap statistics.
-    pub fn ipg_stats(&self) -> DelayStats {
-        DelayStats::of(&self.ipg)
-    }
-
-    /// Peak age-of-information statistics.
-    pub fn peak_aoi_stats(&self) -> DelayStats {
-        DelayStats::of(&self.peak_aoi)
-    }
-
-    /// Beacons generated but never put on air (all, not only evaluated), among those
-    /// closed (all of them after [`Metrics::finish`]).
-    pub fn never_sent(&self) -> u64 {
-        self.never_sent
-    }
-
-    /// The cause of every lost area-wide pair whose deadline has passed (all of them
-    /// after [`Metrics::finish`]); they add up to `pairs().lost`.
-    pub fn drop_causes(&self) -> DropCauses {
-        self.causes
-    }
-
-    /// Per node: frames put on air and reception outcomes, for `nodes.csv`.
-    pub fn node_rows<'a>(&'a self, name: impl Fn(NodeId) -> String + 'a) -> impl Iterator<Item = NodeRow> + 'a {
-        (0..self.rx_by_node.len() as NodeId).map(move |j| {
-            let r = self.rx_by_node[j as usize];
-            NodeRow {
-                node: name(j),
-                kind: if j < self.vehicles { "vehicle" } else { "rsu" },
-                transmitted: self.tx_by_node[j as usize],
-                decoded: r.decoded,
-                below_snr: r.below_snr,
-                half_duplex: r.half_duplex,
-                receiver_busy: r.receiver_busy,
-                sinr_collision: r.sinr_collision,
-                cbr: self.cbr_at(j),
-            }
-        })
-    }
-
-    /// Reception outcomes at one node (None for an unknown id).
-    pub fn receptions_at(&self, node: NodeId) -> Option<ReceptionCounts> {
-        self.rx_by_node.get(node as usize).copied()
-    }
-
-    /// Mean contention window of the vehicles' transmissions, retransmissions (with
-    /// their doubled window) included [slots]; `None` without any.
-    pub fn mean_cw(&self) -> Option<f64> {
-        (self.cw_n > 0).then(|| self.cw_sum as f64 / self.cw_n as f64)
-    }
-
-    /// Mean CBR over vehicles, over [warmup, end).
-    pub fn cbr_mean(&self) -> f64 {
-        let v = self.vehicles as usize;
-        let span = self.end.saturating_since(self.warmup).as_nanos();
-        if v == 0 || span == 0 {
-            return 0.0;
-        }
-        let busy: u64 = self.busy.iter().take(v).map(|m| m.total_ns).sum();
-        busy as f64 / (v as f64 * span as f64)
-    }
-
-    /// CBR of one node over [warmup, end) (None for an unknown id or an empty span).
-    pub fn cbr_at(&self, node: NodeId) -> Option<f64> {
-        let span = self.end.saturating_since(self.warmup).as_nanos();
-        let m = self.busy.get(node as usize)?;
-        (span > 0).then(|| m.total_ns as f64 / span as f64)
-    }
-
-    /// Indices of the CBR windows that lie wholly in [warmup, end).
-    fn full_windows(&self) -> std::ops::Range<usize> {
-        let w = self.cbr_window.as_nanos().max(1);
-        let first = self.warmup.as_nanos().div_ceil(w) as usize;
-        let last = (self.end.as_nanos() / w) as usize;
-        first..last.max(first)
-    }
-
-    /// CBR of every (vehicle, window) over the full windows in [warmup, end): its 95th
-    /// percentile and maximum; `None` without a full window.
-    pub fn cbr_window_stats(&self) -> Option<(f64, f64)> {
-        let w = self.cbr_window.as_nanos().max(1) as f64;
-        let range = self.full_windows();
-        let mut xs: Vec<u64> = self
-            .busy
-            .iter()
-            .take(self.vehicles as usize)
-            .flat_map(|m| range.clone().map(|k| m.windows.get(k).copied().unwrap_or(0)))
-            .collect();
-        if xs.is_empty() {
-            return None;
-        }
-        xs.sort_unstable();
-        let k = ((0.95 * xs.len() as f64).ceil() as usize).clamp(1, xs.len()) - 1;
-        Some((xs[k] as f64 / w, xs[xs.len() - 1] as f64 / w))
-    }
-
-    /// The CBR of each window from t = 0 (index k covers [k·w, (k+1)·w)), averaged over
-    /// vehicles; windows past the end are left out.
-    pub fn cbr_by_window(&self) -> Vec<f64> {
-        let v = self.vehicles as usize;
-        let w = self.cbr_window.as_nanos().max(1) as f64;
-        let n = (self.end.as_nanos() / self.cbr_window.as_nanos().max(1)) as usize;
-        (0..n)
-            .map(|k| {
-                self.busy.iter().take(v).map(|m| m.windows.get(k).copied().unwrap_or(0) as f64 / w).sum::<f64>()
-                    / v.max(1) as f64
-            })
-            .collect()
-    }
-
-    /// Beacons generated per vehicle per second over [warmup, end) [Hz].
-    pub fn mean_beacon_rate_hz(&self) -> f64 {
-        let span = self.end.saturating_since(self.warmup).as_secs_f64();
-        if self.vehicles == 0 || span <= 0.0 {
-            return 0.0;
-        }
-        self.generated_in_window as f64 / (self.vehicles as f64 * span)
-    }
-
-    /// Mean of the RSU power samples taken at or after warmup [dBm] (None without RSUs).
-    pub fn mean_rsu_power_dbm(&self) -> Option<f64> {
-        let xs: Vec<f64> = self
-            .sorted_states()
-            .into_iter()
-            .filter(|(j, s, _)| *j >= self.vehicles && s.t >= self.warmup)
-            .map(|(_, s, _)| s.tx_power_dbm)
-            .collect();
-        (!xs.is_empty()).then(|| xs.iter().sum::<f64>() / xs.len() as f64)
-    }
-
-    /// Mean N_est over vehicle state samples at or after warmup [nodes] (None without any).
-    pub fn mean_vehicle_n_est(&self) -> Option<f64> {
-        let xs: Vec<f64> = self
-            .sorted_states()
-            .into_iter()
-            .filter(|(j, s, _)| *j < self.vehicles && s.t >= self.warmup)
-            .map(|(_, s, _)| s.n_est as f64)
-            .collect();
-        (!xs.is_empty()).then(|| xs.iter().sum::<f64>() / xs.len() as f64)
-    }
-
-    /// Messages that did not fit the ground truth (e.g. out-of-order beacon ids).
-    pub fn anomalies(&self) -> u64 {
-        self.anomalies
-    }
-
-    /// PRR by distance bin.
-    pub fn prr_rows(&self) -> Vec<PrrRow> {
-        self.prr
-            .iter()
-            .enumerate()
-            .map(|(i, &[a, r])| PrrRow {
-                distance_from_m: i as f64 * self.prr_bin_m,
-                distance_to_m: (i + 1) as f64 * self.prr_bin_m,
-                attempts: a,
-                received: r,
-                prr: if a == 0 { 0.0 } else { r as f64 / a as f64 },
-            })
-            .collect()
-    }
-
-    /// The delay CDF at `step` resolution up to the deadline: (delay [s], CDF).
-    pub fn delay_cdf(&self, step: SimDuration) -> Vec<(f64, f64)> {
-        let step = step.as_nanos().max(1);
-        self.delay
-            .cdf_steps(step, self.deadline.as_nanos() / step + 1)
-            .into_iter()
-            .enumerate()
-            .map(|(k, c)| (SimDuration(k as u64 * step).as_secs_f64(), c))
-            .collect()
-    }
-
-    /// The time series, in (time, node) order, with the CBR of the preceding window.
-    pub fn state_rows<'a>(&'a self, name: impl Fn(NodeId) -> String + 'a) -> impl Iterator<Item = StateRow> + 'a {
-        let rows = self.sorted_states();
-        let w = self.cbr_window.as_nanos().max(1);
-        rows.into_iter().map(move |&(j, s, (x_m, y_m))| {
-            let k = s.t.as_nanos() / w;
-            let cbr = (k >= 1 && s.t.as_nanos() % w == 0 && s.t <= self.end)
-                .then(|| self.busy[j as usize].windows.get(k as usize - 1).copied().unwrap_or(0))
-                .map(|b| b as f64 / w as f64);
-            StateRow {
-                t_s: s.t.as_secs_f64(),
-                node: name(j),
-                kind: if j < self.vehicles { "vehicle" } else { "rsu" },
-                n_est: s.n_est,
-                cw: s.cw,
-                beacon_rate_hz: s.beacon_rate_hz,
-                tx_power_dbm: s.tx_power_dbm,
-                queue_len: s.queue_len,
-                dropped: s.dropped,
-                cbr,
-                x_m,
-                y_m,
-            }
-        })
-    }
-}
-
-fn add_busy(m: &mut BusyMeter, s: SimTime, e: SimTime, warmup: SimTime, end: SimTime, window: SimDuration) {
-    let (a, b) = (s.max(warmup), e.min(end));
-    if b > a {
-        m.total_ns += (b - a).as_nanos();
-    }
-    let w = window.as_nanos().max(1);
-    let (mut t, e) = (s.as_nanos(), e.min(end).as_nanos());
-    while t < e {
-        let k = (t / w) as usize;
-        let next = ((k as u64 + 1) * w).min(e);
-        if m.windows.len() <= k {
-            m.windows.resize(k + 1, 0);
-        }
-        m.windows[k] += next - t;
-        t = next;
     }
 }
 

@@ -1,0 +1,199 @@
+//! What the nodes say: every uplink checked (a refusal names the node, the field and
+//! its range, and is counted), then applied at the engine's current instant.
+
+use super::*;
+
+impl ChannelEngine {
+    /// Apply one uplink of node `from` at the current instant.
+    pub fn handle_uplink(&mut self, from: NodeId, up: Uplink) -> Result<(), UplinkError> {
+        let r = self.check_uplink(from, &up);
+        if r.is_err() {
+            self.stats.rejected_uplinks += 1;
+            return r;
+        }
+        let now = self.now;
+        match up {
+            Uplink::Kinematics(k) => {
+                let r = &mut self.radios[from as usize];
+                let o = &mut self.odo[from as usize];
+                let (xo, yo) = r.kin.position_at(k.t);
+                o.base_m = o.at(k.t) + (k.x_m - xo).hypot(k.y_m - yo);
+                o.since = k.t.max(o.since);
+                o.speed_mps = k.speed_mps();
+                r.prev_kin = r.kin;
+                r.kin = k;
+                self.positions_at = None;
+            }
+            Uplink::Tx(req) => {
+                let radio = &mut self.radios[from as usize];
+                if radio.pending.take().is_some() {
+                    self.stats.replaced_requests += 1;
+                    self.fires.remove(from);
+                }
+                if let Some(g) = req.sps {
+                    // On air at its subframe, whatever the medium.
+                    let at = crate::mac::sps::subframe_start(g.subframe);
+                    radio.pending = Some(PendingTx { req, remaining: 0, count_start: Some(at), fire_at: Some(at) });
+                    self.fires.set(from, at);
+                } else {
+                    let remaining = req.backoff_slots;
+                    radio.pending = Some(PendingTx { req, remaining, count_start: None, fire_at: None });
+                    self.schedule(from, now, true);
+                }
+            }
+            Uplink::Input { input, dropped } => {
+                self.metrics.on_input(from, now, &input, dropped);
+                if let Some(tap) = &mut self.tap {
+                    tap.events.push(StreamEvent::Input { node: from, t: now, input: input.clone() });
+                }
+                self.inputs.push((from, now, input));
+            }
+            Uplink::CancelTx { req_id } => {
+                let radio = &mut self.radios[from as usize];
+                if radio.pending.as_ref().is_some_and(|p| p.req.req_id == req_id) {
+                    radio.pending = None;
+                    self.fires.remove(from);
+                    self.stats.cancelled_requests += 1;
+                }
+            }
+            Uplink::Generated { msg_id, gen_time } => {
+                self.ensure_positions(now);
+                self.metrics.on_generated(from, msg_id, gen_time, &self.positions);
+            }
+            Uplink::State(s) => {
+                let r = &self.radios[from as usize];
+                let k = crate::stream::segment_at(&r.kin, &r.prev_kin, s.t);
+                let (x_m, y_m) = k.position_at(s.t);
+                self.metrics.on_state(from, s, (x_m, y_m));
+                if let Some(tap) = &mut self.tap {
+                    tap.events.push(StreamEvent::State {
+                        node: from,
+                        state: s,
+                        x_m,
+                        y_m,
+                        vx_mps: k.vx_mps,
+                        vy_mps: k.vy_mps,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn check_uplink(&self, from: NodeId, up: &Uplink) -> Result<(), UplinkError> {
+        let n = self.sc.nodes();
+        if from >= n {
+            return Err(UplinkError::UnknownNode(from));
+        }
+        if self.down[from as usize] {
+            return Err(UplinkError::Down(from));
+        }
+        let bad = |field: &'static str, value: String, allowed: &'static str| {
+            Err(UplinkError::OutOfRange { node: from, field, value, allowed })
+        };
+        match up {
+            Uplink::Kinematics(k) => {
+                let lim = self.sc.grid.radius_m * 1.001 + 1.0;
+                if !(k.x_m.is_finite() && k.y_m.is_finite()) || k.x_m.hypot(k.y_m) > lim {
+                    return bad("position", format!("({}, {})", k.x_m, k.y_m), "inside the area");
+                }
+                if !(k.vx_mps.is_finite() && k.vy_mps.is_finite()) || k.vx_mps.hypot(k.vy_mps) > 200.0 {
+                    return bad("velocity", format!("({}, {})", k.vx_mps, k.vy_mps), "|v| <= 200 m/s");
+                }
+            }
+            Uplink::Tx(req) => {
+                if !(req.tx_power_dbm.is_finite() && (-30.0..=40.0).contains(&req.tx_power_dbm)) {
+                    return bad("tx_power_dbm", req.tx_power_dbm.to_string(), "[-30, 40] dBm");
+                }
+                if req.cw > self.sc.cw.cw_max {
+                    return bad("cw", req.cw.to_string(), "[0, cw_max]");
+                }
+                if req.backoff_slots > req.cw {
+                    return bad("backoff_slots", req.backoff_slots.to_string(), "[0, cw]");
+                }
+                if req.frame.sender != from {
+                    return bad("frame.sender", req.frame.sender.to_string(), "the sending node's id");
+                }
+                if req.frame.origin >= self.sc.vehicles {
+                    return bad("frame.origin", req.frame.origin.to_string(), "a vehicle id");
+                }
+                if req.aifs.as_nanos() > 1_000_000_000 {
+                    return bad("aifs", req.aifs.as_nanos().to_string(), "<= 1 s");
+                }
+                if req.frame.air_bytes == 0 || req.frame.air_bytes > crate::config::MAX_AIR_BYTES {
+                    return bad("frame.air_bytes", req.frame.air_bytes.to_string(), "[1, 65535] bytes");
+                }
+                let payload_frame = req.frame.kind == FrameKind::Payload;
+                if payload_frame != req.payload.is_some() {
+                    return bad(
+                        "payload",
+                        format!("{:?}", req.payload.as_ref().map(|p| p.len())),
+                        "bytes with a payload frame only",
+                    );
+                }
+                if payload_frame && !self.sc.is_external(from) {
+                    return bad("frame.kind", "payload".into(), "payload frames from external vehicles only");
+                }
+                match (&self.sps, req.sps) {
+                    (None, Some(_)) => return bad("sps", "a grant".into(), "none: the MAC is CSMA"),
+                    (Some(_), None) => return bad("sps", "none".into(), "a subframe grant: mac.kind = \"cv2x-sps\""),
+                    (Some(r), Some(g)) => {
+                        if crate::mac::sps::subframe_start(g.subframe) <= self.now {
+                            return bad("sps.subframe", g.subframe.to_string(), "a subframe after the current instant");
+                        }
+                        if g.subchannels == 0 || g.subchannel as u32 + g.subchannels as u32 > r.subchannels as u32 {
+                            return bad(
+                                "sps.subchannel",
+                                format!("{}+{}", g.subchannel, g.subchannels),
+                                "adjacent subchannels inside mac.sps.subchannels",
+                            );
+                        }
+                        if crate::config::SpsConfig::rri_ms(1000.0 / g.rri_ms.max(1) as f64).is_none() {
+                            return bad("sps.rri_ms", g.rri_ms.to_string(), "20, 50 or k·100 ms (k = 1..10)");
+                        }
+                    }
+                    (None, None) => {}
+                }
+                if req.payload.as_ref().is_some_and(|p| p.len() > self.sc.external.max_payload_bytes as usize) {
+                    return bad(
+                        "payload",
+                        format!("{} bytes", req.payload.as_ref().map_or(0, |p| p.len())),
+                        "at most external.max_payload_bytes",
+                    );
+                }
+            }
+            Uplink::Input { .. } => {
+                if !self.sc.is_external(from) {
+                    return bad("input", self.sc.node_name(from), "inputs from external vehicles only");
+                }
+            }
+            Uplink::Generated { gen_time, .. } => {
+                if from >= self.sc.vehicles {
+                    return bad("node", from.to_string(), "only vehicles generate beacons");
+                }
+                if *gen_time != self.now {
+                    return bad("gen_time", gen_time.to_string(), "the current instant");
+                }
+            }
+            Uplink::CancelTx { .. } | Uplink::State(_) => {}
+        }
+        Ok(())
+    }
+
+    /// Mark a node down at the current instant (its process was lost): a request it
+    /// had pending is dropped, it transmits nothing more, its later uplinks are refused,
+    /// and from now on it is no intended receiver and decodes nothing. A frame it has on
+    /// air ends normally.
+    pub fn mark_down(&mut self, node: NodeId) {
+        let Some(r) = self.radios.get_mut(node as usize) else { return };
+        if r.pending.take().is_some() {
+            self.stats.cancelled_requests += 1;
+            self.fires.remove(node);
+        }
+        self.down[node as usize] = true;
+        self.metrics.mark_down(node, self.now);
+        if let Some(tap) = &mut self.tap {
+            tap.events.push(StreamEvent::Down { node, t: self.now });
+        }
+    }
+}

@@ -1,0 +1,602 @@
+//! The vehicle: mobility (or an external pose source), beacon generation, its queue,
+//! the density-aware contention window, backoff draws, implicit-ACK matching and
+//! retransmissions, an external stack's payloads, LTE-V2X SPS, and its beacon-rate
+//! policy.
+
+use crate::config::{GameClock, RateChange};
+use crate::mac::csma::{doubled_cw, DensityEstimator};
+use crate::mac::sps::SpsMac;
+use crate::mobility::{Kinematics, Manhattan};
+use crate::policy::RatePolicy;
+use crate::protocol::{
+    Downlink, ExternalInput, Frame, FrameKind, NodeId, NodeMachine, NodeState, Payload, Reactivity, Ready, SpsGrant,
+    TxEndReaction, TxRequest, Uplink,
+};
+use crate::rng::{node_rng, Stream};
+use crate::scenario::Scenario;
+use crate::time::{SimDuration, SimTime};
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use std::collections::VecDeque;
+use std::sync::Arc;
+
+/// Where a vehicle's motion comes from.
+#[derive(Debug, Clone)]
+enum Motion {
+    Manhattan(Box<Manhattan>),
+    Static,
+    /// A ROS 2 stack's poses, applied as [`ExternalInput::Pose`] at poll instants.
+    External {
+        /// The next poll instant (inputs take effect at multiples of the interval).
+        next_poll: SimTime,
+        /// Whether a pose has been applied yet.
+        posed: bool,
+    },
+}
+
+/// The payload frame a vehicle has handed to the channel.
+#[derive(Debug, Clone)]
+struct PayloadTx {
+    req_id: u64,
+    frame: Frame,
+    data: Payload,
+    on_air: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// Handed to the channel, not on air yet.
+    Pending,
+    /// On air.
+    OnAir,
+    /// Sent; waiting for an implicit ACK until the deadline.
+    AwaitAck(SimTime),
+}
+
+/// The beacon a vehicle is currently trying to deliver.
+#[derive(Debug, Clone, Copy)]
+struct Service {
+    frame: Frame,
+    cw: u32,
+    req_id: u64,
+    phase: Phase,
+    acked: bool,
+}
+
+/// A vehicle: mobility, beacon generation, queue, adaptive CW, implicit ACKs,
+/// retransmissions and the beacon-rate game.
+#[derive(Debug)]
+pub struct Vehicle {
+    id: NodeId,
+    sc: Arc<Scenario>,
+    motion: Motion,
+    kin: Kinematics,
+    rng: ChaCha8Rng,
+    density: DensityEstimator,
+    policy: RatePolicy,
+    rate_hz: f64,
+    next_gen: SimTime,
+    last_gen: Option<SimTime>,
+    next_msg: u32,
+    next_rate_update: Option<SimTime>,
+    next_state: SimTime,
+    service: Option<Service>,
+    queued: Option<Frame>,
+    next_req: u64,
+    dropped: u32,
+    out: VecDeque<Uplink>,
+    /// Payloads of an external vehicle waiting for the MAC (bounded).
+    payloads: VecDeque<(Frame, Payload)>,
+    payload_tx: Option<PayloadTx>,
+    next_payload: u32,
+    /// A retransmission whose timer fired while a payload was on air.
+    retx_due: bool,
+    /// LTE-V2X SPS (with `mac.kind = "cv2x-sps"`): the UE's scheduling state.
+    sps: Option<Box<SpsMac>>,
+    /// The SPS request not on air yet, and its grant.
+    sps_pending: Option<(u64, SpsGrant)>,
+}
+
+fn interval(rate_hz: f64) -> SimDuration {
+    SimDuration::from_secs_f64(1.0 / rate_hz)
+}
+
+impl Vehicle {
+    /// Vehicle `id` of the scenario, placed by its own mobility stream.
+    pub fn new(id: NodeId, sc: Arc<Scenario>) -> Vehicle {
+        let (motion, kin) = match &sc.static_positions {
+            _ if sc.is_external(id) => (
+                Motion::External { next_poll: SimTime::ZERO + sc.external.poll, posed: false },
+                Kinematics::fixed(0.0, 0.0),
+            ),
+            Some(ps) => {
+                let (x, y) = ps[id as usize];
+                (Motion::Static, Kinematics::fixed(x, y))
+            }
+            None => {
+                let m = Manhattan::place(&sc.manhattan, node_rng(sc.seed, Stream::Mobility, id));
+                let k = m.kinematics();
+                (Motion::Manhattan(Box::new(m)), k)
+            }
+        };
+        let policy = RatePolicy::new(&sc);
+        let rate_hz = policy.initial_rate_hz(&sc);
+        Vehicle {
+            id,
+            motion,
+            kin,
+            rng: node_rng(sc.seed, Stream::Mac, id),
+            density: DensityEstimator::new(sc.n_est_window, sc.nodes() as usize),
+            policy,
+            rate_hz,
+            next_gen: SimTime::ZERO,
+            last_gen: None,
+            next_msg: 0,
+            next_rate_update: None,
+            next_state: SimTime::ZERO,
+            service: None,
+            queued: None,
+            next_req: 0,
+            dropped: 0,
+            out: VecDeque::new(),
+            payloads: VecDeque::new(),
+            payload_tx: None,
+            next_payload: 0,
+            retx_due: false,
+            sps: sc.sps.as_ref().map(|c| Box::new(SpsMac::new(c, sc.beacon_bytes, rate_hz))),
+            sps_pending: None,
+            sc,
+        }
+    }
+
+    /// Apply an input of the vehicle's stack at `now` (an external vehicle's poll
+    /// instant, or t = 0 before `start`): a pose becomes its kinematics, a payload is
+    /// queued for the MAC (dropped and counted when the queue is full). Ignored by an
+    /// emulated vehicle.
+    pub fn apply_input(&mut self, now: SimTime, input: ExternalInput) {
+        let Motion::External { posed, .. } = &mut self.motion else { return };
+        match &input {
+            &ExternalInput::Pose { x_m, y_m, vx_mps, vy_mps } => {
+                *posed = true;
+                self.kin = Kinematics { t: now, x_m, y_m, vx_mps, vy_mps };
+                self.out.push_back(Uplink::Input { input, dropped: false });
+                self.out.push_back(Uplink::Kinematics(self.kin));
+            }
+            ExternalInput::Payload { data, air_bytes } => {
+                let full = self.payloads.len() >= self.sc.external.max_queued_payloads;
+                self.out.push_back(Uplink::Input { input: input.clone(), dropped: full });
+                if full {
+                    self.dropped += 1;
+                    return;
+                }
+                let (x_m, y_m) = self.kin.position_at(now);
+                let frame = Frame {
+                    sender: self.id,
+                    kind: FrameKind::Payload,
+                    origin: self.id,
+                    msg_id: self.next_payload,
+                    gen_time: now,
+                    attempt: 0,
+                    air_bytes: *air_bytes,
+                    x_m,
+                    y_m,
+                    speed_mps: self.kin.speed_mps(),
+                    heading_rad: self.kin.heading_rad(),
+                };
+                self.next_payload += 1;
+                self.payloads.push_back((frame, data.clone()));
+                self.try_send_payload(now);
+            }
+        }
+    }
+
+    /// Whether this vehicle is driven from outside.
+    pub fn is_external(&self) -> bool {
+        matches!(self.motion, Motion::External { .. })
+    }
+
+    /// Whether `t` is a poll instant of an external vehicle: its inputs of that instant
+    /// are applied (with [`Vehicle::apply_input`]) before its step.
+    pub fn poll_due(&self, t: SimTime) -> bool {
+        matches!(self.motion, Motion::External { next_poll, .. } if next_poll <= t)
+    }
+
+    /// Hand the next payload to the channel if the radio is free of beacons.
+    fn try_send_payload(&mut self, now: SimTime) {
+        let beacon_busy = matches!(self.service, Some(Service { phase: Phase::Pending | Phase::OnAir, .. }));
+        if self.payload_tx.is_some() || beacon_busy || self.queued.is_some() || self.retx_due {
+            return;
+        }
+        let Some((frame, data)) = self.payloads.pop_front() else { return };
+        let cw = self.sc.cw.cw_min(self.density.count(now));
+        let req_id = self.next_req;
+        self.next_req += 1;
+        let backoff_slots = self.rng.random_range(0..=cw);
+        self.out.push_back(Uplink::Tx(TxRequest {
+            req_id,
+            frame,
+            tx_power_dbm: self.sc.vehicle_tx_power_dbm,
+            aifs: self.sc.aifs,
+            backoff_slots,
+            cw,
+            payload: Some(data.clone()),
+            sps: None,
+        }));
+        self.payload_tx = Some(PayloadTx { req_id, frame, data, on_air: false });
+    }
+
+    /// A beacon takes the radio from a payload not on air yet: the payload goes back to
+    /// the head of its queue (the beacon's request replaces it at the channel).
+    fn yield_payload(&mut self) {
+        if let Some(p) = self.payload_tx.take_if(|p| !p.on_air) {
+            self.payloads.push_front((p.frame, p.data));
+        }
+    }
+
+    /// Current kinematics.
+    pub fn kinematics(&self) -> Kinematics {
+        self.kin
+    }
+
+    /// Current beacon rate [Hz].
+    pub fn rate_hz(&self) -> f64 {
+        self.rate_hz
+    }
+
+    /// N_est at `t`.
+    pub fn n_est(&self, t: SimTime) -> u32 {
+        self.density.count(t)
+    }
+
+    fn submit(&mut self, frame: Frame, cw: u32) -> u64 {
+        let req_id = self.next_req;
+        self.next_req += 1;
+        let backoff_slots = self.rng.random_range(0..=cw);
+        self.out.push_back(Uplink::Tx(TxRequest {
+            req_id,
+            frame,
+            tx_power_dbm: self.sc.vehicle_tx_power_dbm,
+            aifs: self.sc.aifs,
+            backoff_slots,
+            cw,
+            payload: None,
+            sps: None,
+        }));
+        req_id
+    }
+
+    fn start_service(&mut self, frame: Frame, now: SimTime) {
+        let cw = self.sc.cw.cw_min(self.density.count(now));
+        let req_id = self.submit(frame, cw);
+        self.service = Some(Service { frame, cw, req_id, phase: Phase::Pending, acked: false });
+    }
+
+    fn generate(&mut self, now: SimTime) {
+        let msg_id = self.next_msg;
+        self.next_msg += 1;
+        let (x_m, y_m) = self.kin.position_at(now);
+        let frame = Frame {
+            sender: self.id,
+            kind: FrameKind::Beacon,
+            origin: self.id,
+            msg_id,
+            gen_time: now,
+            attempt: 0,
+            air_bytes: self.sc.beacon_bytes,
+            x_m,
+            y_m,
+            speed_mps: self.kin.speed_mps(),
+            heading_rad: self.kin.heading_rad(),
+        };
+        self.out.push_back(Uplink::Generated { msg_id, gen_time: now });
+        self.last_gen = Some(now);
+        self.next_gen = now + interval(self.rate_hz);
+        if let Some(sps) = self.sps.as_mut() {
+            // A beacon not on air yet is superseded in its own subframe; otherwise the
+            // next reserved one (after a keep-or-reselect draw, or a new selection).
+            let grant = match self.sps_pending {
+                Some((_, g)) => {
+                    self.dropped += 1;
+                    g
+                }
+                None => sps.grant(now, &mut self.rng),
+            };
+            let req_id = self.next_req;
+            self.next_req += 1;
+            self.out.push_back(Uplink::Tx(TxRequest {
+                req_id,
+                frame,
+                tx_power_dbm: self.sc.vehicle_tx_power_dbm,
+                aifs: SimDuration::ZERO,
+                backoff_slots: 0,
+                cw: 0,
+                payload: None,
+                sps: Some(grant),
+            }));
+            self.sps_pending = Some((req_id, grant));
+            return;
+        }
+        if self.payload_tx.as_ref().is_some_and(|p| p.on_air) {
+            // The radio is sending a payload: the beacon goes right after it.
+            if self.queued.replace(frame).is_some() {
+                self.dropped += 1;
+            }
+            return;
+        }
+        self.yield_payload();
+        match self.service.map(|s| s.phase) {
+            None | Some(Phase::AwaitAck(_)) => self.start_service(frame, now),
+            // Supersede: the new request replaces the one still waiting for the medium.
+            Some(Phase::Pending) => {
+                self.dropped += 1;
+                self.start_service(frame, now)
+            }
+            Some(Phase::OnAir) => {
+                if self.queued.replace(frame).is_some() {
+                    self.dropped += 1;
+                }
+            }
+        }
+    }
+
+    fn on_tx_ended(&mut self, now: SimTime) {
+        if let Some(frame) = self.queued.take() {
+            self.start_service(frame, now);
+            return;
+        }
+        let Some(s) = self.service.as_mut() else { return };
+        if !s.acked && (s.frame.attempt as u32) < self.sc.max_retransmissions {
+            s.phase = Phase::AwaitAck(now + self.sc.ack_timeout);
+        } else {
+            self.service = None;
+        }
+        self.try_send_payload(now);
+    }
+
+    /// A payload frame ended: a beacon or a retransmission that waited goes next, else
+    /// the next payload.
+    fn on_payload_ended(&mut self, now: SimTime) {
+        self.payload_tx = None;
+        if let Some(frame) = self.queued.take() {
+            self.start_service(frame, now);
+        } else if std::mem::take(&mut self.retx_due) {
+            if let Some(s) = self.service.as_mut() {
+                s.phase = Phase::AwaitAck(now);
+            }
+            self.on_ack_timeout(now);
+        } else {
+            self.try_send_payload(now);
+        }
+    }
+
+    fn on_ack_timeout(&mut self, _now: SimTime) {
+        let Some(s) = self.service else { return };
+        if s.acked {
+            self.service = None;
+            return;
+        }
+        if self.payload_tx.as_ref().is_some_and(|p| p.on_air) {
+            // Retransmit right after the payload on air (see `on_payload_ended`).
+            self.retx_due = true;
+            self.service = Some(Service { phase: Phase::AwaitAck(SimTime::MAX), ..s });
+            return;
+        }
+        self.yield_payload();
+        let mut frame = s.frame;
+        frame.attempt += 1;
+        let cw = doubled_cw(s.cw, self.sc.cw.cw_max);
+        let req_id = self.submit(frame, cw);
+        self.service = Some(Service { frame, cw, req_id, phase: Phase::Pending, acked: false });
+    }
+
+    fn state(&self, now: SimTime) -> NodeState {
+        let n_est = self.density.count(now);
+        let pending = matches!(self.service, Some(Service { phase: Phase::Pending, .. })) as u32
+            + self.sps_pending.is_some() as u32;
+        // The window of the beacon in service (doubled for a retransmission), else the
+        // one a new beacon would use.
+        let cw = match self.service {
+            Some(Service { cw, phase: Phase::Pending | Phase::OnAir, .. }) => cw,
+            Some(Service { cw, phase: Phase::AwaitAck(_), .. }) => doubled_cw(cw, self.sc.cw.cw_max),
+            None if self.sps.is_some() => 0,
+            None => self.sc.cw.cw_min(n_est),
+        };
+        NodeState {
+            t: now,
+            n_est,
+            cw,
+            beacon_rate_hz: self.rate_hz,
+            tx_power_dbm: self.sc.vehicle_tx_power_dbm,
+            queue_len: pending
+                + self.queued.is_some() as u32
+                + self.payloads.len() as u32
+                + self.payload_tx.is_some() as u32,
+            dropped: self.dropped,
+        }
+    }
+
+    fn ack_deadline(&self) -> Option<SimTime> {
+        match self.service {
+            Some(Service { phase: Phase::AwaitAck(d), .. }) => Some(d),
+            _ => None,
+        }
+    }
+
+    fn motion_event(&self) -> Option<SimTime> {
+        match &self.motion {
+            Motion::Manhattan(m) => Some(m.next_event()),
+            Motion::Static => None,
+            Motion::External { next_poll, .. } => Some(*next_poll),
+        }
+    }
+}
+
+impl NodeMachine for Vehicle {
+    fn id(&self) -> NodeId {
+        self.id
+    }
+
+    fn start(&mut self, now: SimTime) {
+        if !self.is_external() {
+            // An external vehicle reported its first pose when it was applied.
+            self.out.push_back(Uplink::Kinematics(self.kin));
+        }
+        let offset = self.rng.random::<f64>() * interval(self.rate_hz).as_secs_f64();
+        self.next_gen = now + SimDuration::from_secs_f64(offset);
+        self.next_state = now;
+        self.next_rate_update = match (&self.policy, self.policy.clock(&self.sc)) {
+            (RatePolicy::Game(_), Some((interval, _))) => Some(match self.sc.game_clock {
+                // Games at phase + k·interval, k >= 1: the first has a full N_est window.
+                GameClock::PerVehicle => {
+                    let phase = self.rng.random::<f64>() * interval.as_secs_f64();
+                    now + interval + SimDuration::from_secs_f64(phase)
+                }
+                GameClock::Aligned => now + interval,
+            }),
+            // DCC at the ends of the CBR windows (k·interval, k >= 1), after the
+            // measurement of that instant.
+            (_, Some((interval, _))) => Some(now + interval),
+            (_, None) => None,
+        };
+    }
+
+    fn handle_downlink(&mut self, d: &Downlink) {
+        match *d {
+            Downlink::TxStarted { req_id, t } => {
+                if let Some(s) = self.service.as_mut().filter(|s| s.req_id == req_id) {
+                    s.phase = Phase::OnAir;
+                }
+                if self.sps_pending.is_some_and(|(r, _)| r == req_id) {
+                    self.sps_pending = None;
+                    if let Some(sps) = self.sps.as_mut() {
+                        sps.on_own_tx(t.as_nanos() / crate::mac::sps::SUBFRAME.as_nanos());
+                    }
+                }
+                if let Some(p) = self.payload_tx.as_mut().filter(|p| p.req_id == req_id) {
+                    p.on_air = true;
+                }
+            }
+            Downlink::TxEnded { req_id, t } => {
+                if self.service.is_some_and(|s| s.req_id == req_id) {
+                    // Acts on the end's own instant, so a late delivery acts the same.
+                    self.on_tx_ended(t);
+                } else if self.payload_tx.as_ref().is_some_and(|p| p.req_id == req_id) {
+                    self.on_payload_ended(t);
+                }
+            }
+            Downlink::Cbr { cbr, .. } => self.policy.observe_cbr(cbr),
+            Downlink::Sensed(ref s) => {
+                if let Some(sps) = self.sps.as_mut() {
+                    sps.observe(s);
+                }
+            }
+            Downlink::Rx(ref rx) => {
+                self.density.observe(rx.frame.sender, rx.t);
+                let f = &rx.frame;
+                if f.kind == FrameKind::Relay && f.origin == self.id {
+                    if let Some(s) = self.service.as_mut().filter(|s| s.frame.msg_id == f.msg_id) {
+                        s.acked = true;
+                        if matches!(s.phase, Phase::AwaitAck(_)) {
+                            self.service = None;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    fn handle_step(&mut self, now: SimTime) {
+        // Timers due now, in a fixed order on ties: motion, rate game, beacon, ACK, state.
+        loop {
+            if self.motion_event().is_some_and(|t| t <= now) {
+                match &mut self.motion {
+                    Motion::Manhattan(m) => {
+                        self.kin = m.advance(&self.sc.manhattan);
+                        self.out.push_back(Uplink::Kinematics(self.kin));
+                    }
+                    // Inputs of this instant were applied before the step.
+                    Motion::External { next_poll, .. } => *next_poll += self.sc.external.poll,
+                    Motion::Static => {}
+                }
+            } else if self.next_rate_update.is_some_and(|t| t <= now) {
+                let n = self.density.count(now);
+                let old = self.rate_hz;
+                let new = self.policy.update(n, old);
+                let Some((every, rule)) = self.policy.clock(&self.sc) else { break };
+                if new != old {
+                    self.rate_hz = new;
+                    if let Some(sps) = self.sps.as_mut() {
+                        // A new reservation interval: the next beacon reselects.
+                        sps.set_rate(new);
+                    }
+                    match rule {
+                        RateChange::Redraw => {
+                            let u = self.rng.random::<f64>();
+                            self.next_gen = now + SimDuration::from_secs_f64(u * interval(new).as_secs_f64());
+                        }
+                        RateChange::KeepPhase => {
+                            if let Some(last) = self.last_gen {
+                                self.next_gen = (last + interval(new)).max(now);
+                            }
+                        }
+                        RateChange::Rescale => {
+                            let left = self.next_gen.saturating_since(now).as_secs_f64();
+                            self.next_gen = now + SimDuration::from_secs_f64(left * old / new);
+                        }
+                    }
+                }
+                self.next_rate_update = Some(now + every);
+            } else if self.next_gen <= now {
+                self.generate(now);
+            } else if self.ack_deadline().is_some_and(|t| t <= now) {
+                self.on_ack_timeout(now);
+            } else if self.next_state <= now {
+                let s = self.state(now);
+                self.out.push_back(Uplink::State(s));
+                self.next_state = now + self.sc.state_interval;
+            } else {
+                break;
+            }
+        }
+    }
+
+    fn poll_uplink(&mut self) -> Option<Uplink> {
+        self.out.pop_front()
+    }
+
+    fn ready(&self) -> Ready {
+        let mut next = self.next_gen;
+        for t in [self.motion_event(), self.next_rate_update, self.ack_deadline()].into_iter().flatten() {
+            next = next.min(t);
+        }
+        let waiting =
+            !self.payloads.is_empty() || self.retx_due || (self.payload_tx.is_some() && self.queued.is_some());
+        let on_tx_end = match self.service {
+            // After a payload, or when payloads wait, the node acts at the end itself.
+            _ if waiting
+                && (self.payload_tx.is_some()
+                    || self.service.is_some_and(|s| matches!(s.phase, Phase::Pending | Phase::OnAir))) =>
+            {
+                TxEndReaction::Step
+            }
+            _ if self.payload_tx.is_some() => TxEndReaction::Nothing,
+            Some(Service { phase: Phase::Pending | Phase::OnAir, acked, frame, .. }) => {
+                if self.queued.is_some() {
+                    TxEndReaction::Step
+                } else if !acked && (frame.attempt as u32) < self.sc.max_retransmissions {
+                    TxEndReaction::Timer { after: self.sc.ack_timeout, unless_relay_of: Some(frame.msg_id) }
+                } else {
+                    TxEndReaction::Nothing
+                }
+            }
+            _ => TxEndReaction::Nothing,
+        };
+        Ready {
+            next_event: Some(next),
+            next_passive: Some(self.next_state),
+            reactive: Reactivity::None,
+            on_tx_end,
+            reactive_after_tx_end: Reactivity::None,
+        }
+    }
+}

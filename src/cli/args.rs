@@ -1,0 +1,256 @@
+//! Arguments several subcommands share: the scenario, the transport, the ROS 2
+//! options, the recording and live view.
+
+use super::secs;
+use anyhow::{bail, Context, Result};
+use clap::{Args, ValueEnum};
+use std::path::PathBuf;
+use std::sync::Arc;
+use v2x_core::config::Config;
+use v2x_core::scenario::Scenario;
+use v2x_ros2::dds::Discovery;
+use v2x_ros2::{self as ros2, OnNodeLoss, Pace, Ros2Options};
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum TransportArg {
+    Direct,
+    Ros2,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum DiscoveryArg {
+    Localhost,
+    Subnet,
+}
+
+#[derive(Args)]
+pub(crate) struct ScenarioArgs {
+    /// Scenario file (TOML); without it, the built-in default (Table I, 250 m, 80 vehicles).
+    #[arg(long)]
+    pub(crate) config: Option<PathBuf>,
+    /// A shipped preset instead of a file: paper-250m, paper-500m, paper-1000m,
+    /// paper-eval-250m/500m/1000m, realistic-80211p, hidden-terminal-stress, baseline,
+    /// first-version (`v2x-emu config --list` describes them).
+    #[arg(long, conflicts_with = "config")]
+    pub(crate) preset: Option<String>,
+    /// Override vehicles.count.
+    #[arg(long)]
+    pub(crate) vehicles: Option<u32>,
+    /// Override area.radius_m [m].
+    #[arg(long)]
+    pub(crate) radius: Option<f64>,
+    /// Override duration_s [s].
+    #[arg(long)]
+    pub(crate) duration: Option<f64>,
+    /// Override the master seed.
+    #[arg(long)]
+    pub(crate) seed: Option<u64>,
+    /// Override the vehicles' beacon-rate policy: game, dcc-reactive, dcc-adaptive or
+    /// fixed (sets `rate_policy`, and `mechanisms.rate_game` to match).
+    #[arg(long, value_name = "POLICY", value_parser = ["game", "dcc-reactive", "dcc-adaptive", "fixed"])]
+    pub(crate) rate_policy: Option<String>,
+    /// The memory a run may use [GB]; default 80 % of what the host has available. A
+    /// run whose estimate is larger is refused before it starts.
+    #[arg(long)]
+    pub(crate) max_memory_gb: Option<f64>,
+}
+
+/// Refuse a run that cannot fit before it starts, and bound the allocator for it.
+pub(crate) fn check_memory(sc: &Scenario, hosting: v2x_core::budget::Hosting, max_gb: Option<f64>) -> Result<()> {
+    let max = match max_gb {
+        None => None,
+        Some(g) if g.is_finite() && g > 0.0 && g <= 1e6 => Some((g * (1u64 << 30) as f64) as u64),
+        Some(g) => bail!("--max-memory-gb {g}: allowed range is (0, 1e6]"),
+    };
+    crate::sys::admit_run(&v2x_core::budget::estimate(sc, hosting), max)?;
+    Ok(())
+}
+
+impl ScenarioArgs {
+    pub(crate) fn load(&self) -> Result<Config> {
+        let mut c = match (&self.config, &self.preset) {
+            (Some(p), _) => v2x_record::files::config_from_file(p)?,
+            (None, Some(name)) => Config::preset(name).with_context(|| {
+                let names: Vec<&str> = v2x_core::config::PRESETS.iter().map(|(n, _)| *n).collect();
+                format!("unknown preset `{name}`; known presets: {}", names.join(", "))
+            })?,
+            (None, None) => Config::default(),
+        };
+        if let Some(v) = self.vehicles {
+            c.vehicles.count = v;
+        }
+        if let Some(r) = self.radius {
+            c.area.radius_m = r;
+        }
+        if let Some(d) = self.duration {
+            c.duration_s = d;
+        }
+        if let Some(s) = self.seed {
+            c.seed = s;
+        }
+        if let Some(p) = &self.rate_policy {
+            let p = v2x_core::config::RatePolicyName::parse(p).with_context(|| format!("unknown rate policy `{p}`"))?;
+            c.rate_policy = Some(p);
+            c.mechanisms.rate_game = p != v2x_core::config::RatePolicyName::Fixed;
+        }
+        Ok(c)
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum NodeLossArg {
+    Fail,
+    Continue,
+}
+
+/// Options of the channel side of the ros2 transport.
+#[derive(Args)]
+pub(crate) struct Ros2Args {
+    /// Pacing of the ros2 transport: max, realtime, or a factor of real time.
+    #[arg(long, default_value = "max")]
+    pub(crate) pace: String,
+    /// ros2: a live node that does not answer a step within this many wall seconds
+    /// ends the run.
+    #[arg(long, default_value_t = 10.0)]
+    pub(crate) node_timeout: f64,
+    /// ros2: DDS discovery range; default from ROS_AUTOMATIC_DISCOVERY_RANGE, else localhost.
+    #[arg(long, value_enum)]
+    pub(crate) discovery: Option<DiscoveryArg>,
+    /// ros2: how long the channel waits for every node to announce itself [s].
+    #[arg(long, default_value_t = 30.0)]
+    pub(crate) start_timeout: f64,
+    /// ros2: a node whose process sent no heartbeat for this long is lost [s].
+    #[arg(long, default_value_t = 2.0)]
+    pub(crate) loss_timeout: f64,
+    /// ros2: what a lost node does: end the run naming it (fail), or, in paced runs,
+    /// mark it down and go on (continue).
+    #[arg(long, value_enum, default_value = "fail")]
+    pub(crate) on_node_loss: NodeLossArg,
+    /// ros2: the run id node processes join with `--run-id` (default: a fresh one).
+    #[arg(long)]
+    pub(crate) run_id: Option<String>,
+    /// Fault injection (tests): NODE@SECONDS makes that node stop answering at that
+    /// simulated time, e.g. veh_3@2.5.
+    #[arg(long, hide = true)]
+    pub(crate) fault_stall: Option<String>,
+    /// Fault injection (tests): every node loses the first copy of every N-th answer.
+    #[arg(long, hide = true)]
+    pub(crate) fault_drop_every: Option<u64>,
+    /// ros2: DDS Security enclave (with ROS_SECURITY_ENABLE=true and
+    /// ROS_SECURITY_KEYSTORE); default ROS_SECURITY_ENCLAVE_OVERRIDE, else /v2x_emu.
+    #[arg(long)]
+    pub(crate) enclave: Option<String>,
+    /// Fault injection (tests): NODE@SECONDS sends that node a forged step (as a
+    /// spoofing DDS peer would) at its first step from then on.
+    #[arg(long, hide = true)]
+    pub(crate) fault_forge: Option<String>,
+    /// ros2: run the channel, the nodes and the DDS threads on one CPU: `auto` (the
+    /// default) pins `run` (the whole network in one process) to the CPU it starts on
+    /// and leaves `channel` unpinned; `off`; or a CPU number. One CPU is faster than
+    /// two for the DDS round trips (README, "Scale").
+    #[arg(long, default_value = "auto")]
+    pub(crate) pin_cpu: String,
+}
+
+impl Ros2Args {
+    pub(crate) fn options(&self, sc: &Scenario) -> Result<Ros2Options> {
+        let pace: Pace = self.pace.parse().map_err(anyhow::Error::msg)?;
+        let (domain_id, env_discovery) = v2x_ros2::dds::from_env().map_err(anyhow::Error::msg)?;
+        let mut o = Ros2Options::new(pace, domain_id, discovery_from(self.discovery, env_discovery));
+        o.node_timeout = secs("--node-timeout", self.node_timeout, 3600.0)?;
+        o.start_timeout = secs("--start-timeout", self.start_timeout, 3600.0)?;
+        // The channel's own start timeout covers waiting for nodes; this covers a hang
+        // inside DDS before it can run.
+        let first_pose = if sc.vehicles > sc.emulated { sc.external.first_pose_timeout_s } else { 0.0 };
+        v2x_ros2::dds::start_watchdog(o.start_timeout + std::time::Duration::from_secs_f64(60.0 + first_pose));
+        o.loss_timeout = secs("--loss-timeout", self.loss_timeout, 3600.0)?;
+        if self.loss_timeout < 0.5 {
+            bail!("--loss-timeout {}: allowed range is [0.5, 3600] s (heartbeats come every 0.2 s)", self.loss_timeout);
+        }
+        o.on_node_loss = match self.on_node_loss {
+            NodeLossArg::Fail => OnNodeLoss::Fail,
+            NodeLossArg::Continue => {
+                if pace == Pace::Max {
+                    bail!("--on-node-loss continue needs a paced run (--pace realtime or a factor): at --pace max a lost node ends the run");
+                }
+                OnNodeLoss::Continue
+            }
+        };
+        if let Some(id) = &self.run_id {
+            if !ros2::wire::valid_run_id(id) {
+                bail!("--run-id {id:?}: 1 to 64 letters, digits, '-' or '_'");
+            }
+        }
+        o.run_id = self.run_id.clone();
+        o.stall = match &self.fault_stall {
+            None => None,
+            Some(spec) => {
+                let (name, at) = spec.split_once('@').context("--fault-stall expects NODE@SECONDS")?;
+                let id = (0..sc.nodes())
+                    .find(|&i| sc.node_name(i) == name)
+                    .with_context(|| format!("--fault-stall: unknown node `{name}`"))?;
+                let at: f64 = at.parse().context("--fault-stall: SECONDS is not a number")?;
+                Some((id, v2x_core::time::SimTime::from_secs_f64(at)))
+            }
+        };
+        o.drop_every = self.fault_drop_every;
+        o.pin_cpu = match self.pin_cpu.as_str() {
+            "auto" | "off" => None,
+            n => Some(n.parse::<usize>().ok().with_context(|| format!("--pin-cpu {n:?}: auto, off or a CPU number"))?),
+        };
+        o.forge = match &self.fault_forge {
+            None => None,
+            Some(spec) => {
+                let (name, at) = spec.split_once('@').context("--fault-forge expects NODE@SECONDS")?;
+                let id = sc.node_id(name).with_context(|| format!("--fault-forge: unknown node `{name}`"))?;
+                let at: f64 = at.parse().context("--fault-forge: SECONDS is not a number")?;
+                Some((id, v2x_core::time::SimTime::from_secs_f64(at)))
+            }
+        };
+        Ok(o)
+    }
+}
+
+pub(crate) fn discovery_from(arg: Option<DiscoveryArg>, env: Discovery) -> Discovery {
+    match arg {
+        Some(DiscoveryArg::Localhost) => Discovery::Localhost,
+        Some(DiscoveryArg::Subnet) => Discovery::Subnet,
+        None => env,
+    }
+}
+
+/// What to do with the user-facing topics besides DDS.
+#[derive(Args)]
+pub(crate) struct SurfaceArgs {
+    /// Record the user-facing topics as a rosbag2 folder (MCAP + metadata.yaml) in DIR,
+    /// default OUT/bag (README, "Recordings").
+    #[arg(long, value_name = "DIR", num_args = 0..=1)]
+    pub(crate) record: Option<Option<PathBuf>>,
+    /// Serve the run live over the Foxglove WebSocket protocol on ADDR (default
+    /// 127.0.0.1:8765, this host only): the user-facing topics and a 3D scene; best with
+    /// --pace realtime (README, "Live view").
+    #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = v2x_record::live::DEFAULT_ADDR)]
+    pub(crate) foxglove: Option<String>,
+}
+
+impl SurfaceArgs {
+    /// The sinks asked for, created (a bad directory fails before the run).
+    pub(crate) fn sinks(&self, sc: &Arc<Scenario>, out: &Option<PathBuf>) -> Result<v2x_core::stream::Sinks> {
+        let mut sinks = v2x_core::stream::Sinks::default();
+        if let Some(dir) = &self.record {
+            let dir = match (dir, out) {
+                (Some(d), _) => d.clone(),
+                (None, Some(o)) => o.join("bag"),
+                (None, None) => bail!("--record without a directory needs --out (it records into OUT/bag)"),
+            };
+            sinks.0.push(Box::new(v2x_record::bag::BagWriter::create(&dir, sc.clone())?));
+        }
+        if let Some(addr) = &self.foxglove {
+            let (host, port) = v2x_record::live::parse_addr(addr)?;
+            let view = v2x_record::live::LiveView::start(&host, port, sc.clone())?;
+            eprintln!("live view: ws://{host}:{} (Foxglove: Open connection, Foxglove WebSocket)", view.port());
+            sinks.0.push(Box::new(view));
+        }
+        Ok(sinks)
+    }
+}

@@ -1,0 +1,144 @@
+//! `v2x-emu bench`: the real-time factor of the standard cases on both transports,
+//! side by side with the floors under them and the targets they are held to
+//! ([`targets`]). The direct tables are in [`direct`], the ros2 ones in [`ros2`].
+
+mod direct;
+mod ros2;
+mod targets;
+
+use anyhow::{bail, Result};
+use clap::{Args, ValueEnum};
+use std::sync::Arc;
+use std::time::Instant;
+use targets::Measured;
+use v2x_core::config::Config;
+use v2x_core::scenario::Scenario;
+
+#[derive(Args)]
+pub(crate) struct BenchArgs {
+    /// Repetitions per case (the best is reported).
+    #[arg(long, default_value_t = 3)]
+    pub(crate) repeat: u32,
+    /// Simulated duration per case [s].
+    #[arg(long, default_value_t = 60.0)]
+    pub(crate) duration: f64,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    pub(crate) seed: u64,
+    /// Which transports to measure (ros2 speaks DDS: run it inside lo-netns here).
+    #[arg(long, value_enum, default_value = "both")]
+    pub(crate) transport: BenchTransport,
+    /// Add the scale cases: 10 000 vehicles on the direct transport (2 s simulated),
+    /// 200 / 500 / 1 000 / 2 000 vehicles on ros2 in one process (long: minutes per
+    /// case; a case that cannot start, such as 2 000 nodes above the descriptor limit,
+    /// is reported), and 2 000 vehicles as three processes (5 s simulated).
+    #[arg(long)]
+    pub(crate) scale: bool,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum BenchTransport {
+    Direct,
+    Ros2,
+    Both,
+}
+
+/// Every table of the transports asked for, then the targets.
+pub(crate) fn cmd_bench(a: BenchArgs) -> Result<()> {
+    if a.repeat == 0 || a.repeat > 1000 {
+        bail!("--repeat {}: allowed range is [1, 1000]", a.repeat);
+    }
+    if !(a.duration.is_finite() && a.duration > 1.0 && a.duration <= 3600.0) {
+        bail!("--duration {}: allowed range is (1, 3600] s", a.duration);
+    }
+    let mut m = Measured::default();
+    if a.transport != BenchTransport::Ros2 {
+        direct::run(&a, &mut m)?;
+    }
+    if a.transport != BenchTransport::Direct {
+        ros2::run(&a, &mut m)?;
+    }
+    m.print(a.scale, a.transport);
+    Ok(())
+}
+
+/// The default scenario (Table I) with `vehicles` in a circle of `radius_m`, for the
+/// bench's duration and seed.
+fn scenario(a: &BenchArgs, vehicles: u32, radius_m: f64) -> Result<Arc<Scenario>> {
+    let mut c = Config::default();
+    c.vehicles.count = vehicles;
+    c.area.radius_m = radius_m;
+    c.duration_s = a.duration;
+    c.seed = a.seed;
+    Ok(Arc::new(Scenario::new(&c)?))
+}
+
+/// The best wall time [s] of `repeat` direct runs of a scenario, and the last run.
+fn best_direct_run(sc: &Arc<Scenario>, repeat: u32) -> (f64, v2x_core::direct::DirectNetwork) {
+    let once = || {
+        let t0 = Instant::now();
+        let mut net = v2x_core::direct::DirectNetwork::new(sc.clone());
+        net.run_until_end(|_| true);
+        (t0.elapsed().as_secs_f64(), net)
+    };
+    let (mut best, mut last) = once();
+    for _ in 1..repeat {
+        let (w, net) = once();
+        best = best.min(w);
+        last = net;
+    }
+    (best, last)
+}
+
+/// A direct run with its wall time (the core has no clock).
+fn timed_direct(sc: Arc<Scenario>) -> v2x_core::run::RunResult {
+    let t0 = Instant::now();
+    let mut r = v2x_core::direct::run(sc, |_| true);
+    r.wall_time_s = t0.elapsed().as_secs_f64();
+    r
+}
+
+/// The arithmetic floor of a run with `links` link evaluations: the time one thread
+/// takes for the link arithmetic alone (distance, the link's counter-based draws, the
+/// LOS state, path loss and linear gain, summed so that nothing is optimised away),
+/// measured on up to 20 M links spread over the scenario's area and scaled [s].
+fn link_floor_s(sc: &Scenario, links: f64) -> f64 {
+    let n = sc.nodes().max(2) as usize;
+    let r = sc.grid.radius_m;
+    // Node positions on a sunflower spiral filling the area (uniform density).
+    let (xs, ys): (Vec<f64>, Vec<f64>) = (0..n)
+        .map(|i| {
+            let (rho, phi) = (r * ((i as f64 + 0.5) / n as f64).sqrt(), i as f64 * 2.399_963);
+            (rho * phi.cos(), rho * phi.sin())
+        })
+        .unzip();
+    let frames = (links.clamp(1.0, 2e7) / (n - 1) as f64).ceil().max(1.0) as usize;
+    let key = v2x_core::rng::link_key(sc.seed);
+    let prop = &sc.propagation;
+    let t0 = Instant::now();
+    let mut acc = 0.0f64;
+    for f in 0..frames {
+        let i = f % n;
+        let fk = v2x_core::rng::frame_key(key, i as u32, (f / n) as u64);
+        let (xi, yi) = (xs[i], ys[i]);
+        for j in (0..n).filter(|&j| j != i) {
+            let (dx, dy) = (xs[j] - xi, ys[j] - yi);
+            let d = (dx * dx + dy * dy).sqrt();
+            let (los, g) = prop.draw_gain(d, false, &mut v2x_core::rng::LinkRng::new(fk, j as u32));
+            acc += g + los as u8 as f64;
+        }
+    }
+    let sample = (frames * (n - 1)) as f64;
+    std::hint::black_box(acc);
+    t0.elapsed().as_secs_f64() * links / sample
+}
+
+/// Peak resident memory of this process so far [MB].
+fn peak_rss_mb() -> f64 {
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: getrusage writes the struct passed.
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) } != 0 {
+        return f64::NAN;
+    }
+    u.ru_maxrss as f64 / 1024.0
+}

@@ -1,0 +1,294 @@
+//! `v2x-emu run`: one emulation, all in one process (both transports), and its replay.
+
+use super::args::*;
+use super::{progress_bar, stop_on_signals};
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use std::path::PathBuf;
+use std::sync::atomic::Ordering;
+use std::sync::Arc;
+use std::time::Instant;
+use v2x_core::direct;
+use v2x_core::scenario::Scenario;
+use v2x_emu::lab::output::{write_outputs, Summary};
+use v2x_ros2::{self as ros2};
+
+#[derive(Args)]
+pub(crate) struct RunArgs {
+    #[command(flatten)]
+    pub(crate) scenario: ScenarioArgs,
+    /// Transport carrying the node/channel protocol: every node a ROS 2 node on DDS
+    /// (ros2), or all machines in one thread (direct).
+    #[arg(long, value_enum, default_value = "ros2")]
+    pub(crate) transport: TransportArg,
+    /// Threads that evaluate each frame's links (scenarios of 384 nodes or more; the
+    /// results are identical for any count). 1 by default: on 2 cores, waking a pool
+    /// for every frame costs more than it saves (README, "Scale")
+    #[arg(long, default_value_t = 1)]
+    pub(crate) link_threads: usize,
+    #[command(flatten)]
+    pub(crate) ros2: Ros2Args,
+    /// Output directory for summary.json, the CSVs, scenario.toml and
+    /// external_inputs.jsonl (with --replay, default DIR/replay).
+    #[arg(long)]
+    pub(crate) out: Option<PathBuf>,
+    /// Replay a recorded run (the --out directory of a run: its scenario.toml and
+    /// external_inputs.jsonl) on the direct transport, and check that the outputs are
+    /// the recorded ones.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["config", "preset", "vehicles", "radius", "duration", "seed", "rate_policy"])]
+    pub(crate) replay: Option<PathBuf>,
+    /// No progress bar and no human summary.
+    #[arg(long, short)]
+    pub(crate) quiet: bool,
+    #[command(flatten)]
+    pub(crate) surface: SurfaceArgs,
+}
+
+pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
+    if a.link_threads == 0 || a.link_threads > 256 {
+        bail!("--link-threads {}: allowed range is [1, 256]", a.link_threads);
+    }
+    if a.link_threads > 1 {
+        // The run itself on a worker of the pool: a frame's pieces are then shared by
+        // work stealing, without waking the main thread for every frame.
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(a.link_threads)
+            .build()
+            .context("--link-threads: building the thread pool")?;
+        v2x_core::channel::set_link_pool(Some(Arc::new(v2x_emu::links::RayonLinks { threads: a.link_threads })));
+        return pool.install(move || cmd_run(RunArgs { link_threads: 1, ..a }));
+    }
+    if let Some(dir) = &a.replay {
+        return cmd_replay(dir, &a);
+    }
+    let config = a.scenario.load()?;
+    let sc = Arc::new(Scenario::new(&config)?);
+    let hosting = match a.transport {
+        TransportArg::Direct => v2x_core::budget::Hosting::Direct,
+        TransportArg::Ros2 => v2x_core::budget::Hosting::Ros2 { hosted: sc.nodes() },
+    };
+    check_memory(&sc, hosting, a.scenario.max_memory_gb)?;
+    if let Some(why) = config.measures_nothing() {
+        eprintln!("warning: this run will measure nothing ({why}); it will exit 3 with blr null");
+    }
+    if let Some(dir) = &a.out {
+        v2x_emu::lab::output::prepare_dir(dir)?;
+    }
+    if a.transport == TransportArg::Direct && sc.vehicles > sc.emulated {
+        bail!(
+            "the scenario has external vehicles ({}): they are driven by ROS 2 stacks, so they need --transport ros2 with a paced run (--pace realtime); the direct transport runs them only as the replay of a recorded run (--replay DIR)",
+            ros2::wire::name_list(&sc, sc.emulated..sc.vehicles)
+        );
+    }
+    let sinks = a.surface.sinks(&sc, &a.out)?;
+    let stop = stop_on_signals("finishing the run and writing partial outputs");
+    let bar = progress_bar(a.quiet, config.duration_s);
+    let show = |t: v2x_core::time::SimTime| {
+        if let Some(b) = &bar {
+            b.set_position((t.as_secs_f64() * 1000.0) as u64);
+        }
+    };
+    let (result, transport_stats, failure) = match a.transport {
+        TransportArg::Direct => {
+            if a.ros2.pace != "max" {
+                bail!(
+                    "--pace {}: the direct transport runs as fast as it can; pacing needs --transport ros2",
+                    a.ros2.pace
+                );
+            }
+            let stop = stop.clone();
+            let t0 = Instant::now();
+            let mut r = direct::run_with(sc, sinks, |t| {
+                show(t);
+                !stop.load(Ordering::Relaxed)
+            });
+            r.wall_time_s = t0.elapsed().as_secs_f64();
+            (r, None, None)
+        }
+        TransportArg::Ros2 => {
+            let mut opts = a.ros2.options(&sc)?;
+            if a.ros2.pin_cpu == "auto" {
+                opts.pin_cpu = ros2::current_cpu();
+            }
+            announce_externals(&sc, a.quiet);
+            ros2_outcome(ros2::run(sc, opts, sinks, stop.clone(), show))?
+        }
+    };
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    finish_run(result, transport_stats, failure, &a.out, a.quiet)
+}
+
+/// `v2x-emu run --transport direct --replay DIR`: run the recorded inputs again, write
+/// the outputs, and compare them with the recorded run's.
+pub(crate) fn cmd_replay(dir: &std::path::Path, a: &RunArgs) -> Result<()> {
+    if a.transport != TransportArg::Direct {
+        bail!("--replay runs on the direct transport: pass --transport direct");
+    }
+    if a.surface.record.is_some() {
+        bail!("--record is not available with --replay: record the original run (its recording is the same on either transport)");
+    }
+    if a.ros2.pace != "max" {
+        bail!("--pace {}: a replay runs as fast as it can (the inputs carry their instants)", a.ros2.pace);
+    }
+    let rec = v2x_record::inputs::load(dir)?;
+    let sc = Arc::new(Scenario::new(&rec.config)?);
+    check_memory(&sc, v2x_core::budget::Hosting::Direct, None)?;
+    let out = a.out.clone().unwrap_or_else(|| dir.join("replay"));
+    if out.canonicalize().ok() == dir.canonicalize().ok() {
+        bail!("--out {}: a replay must not overwrite the run it replays", out.display());
+    }
+    v2x_emu::lab::output::prepare_dir(&out)?;
+    let stop = stop_on_signals("stopping the replay");
+    let bar = progress_bar(a.quiet, rec.run.end.as_secs_f64());
+    let inputs = rec.run.inputs.len();
+    let t0 = Instant::now();
+    let mut result = direct::replay(sc, rec.run, |t| {
+        if let Some(b) = &bar {
+            b.set_position((t.as_secs_f64() * 1000.0) as u64);
+        }
+        !stop.load(Ordering::Relaxed)
+    })?;
+    result.wall_time_s = t0.elapsed().as_secs_f64();
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    if stop.load(Ordering::Relaxed) {
+        bail!("replay interrupted: nothing written");
+    }
+    let summary = write_outputs(&out, &result, Vec::new())?;
+    if !a.quiet {
+        println!("{}", summary.human());
+        println!("  outputs in {}", out.display());
+    }
+    if !dir.join("summary.json").exists() {
+        // A scripted record (inputs written by hand or by a tool): nothing to compare.
+        println!("replayed {} ({inputs} external inputs); no recorded outputs there to compare with", dir.display());
+        return Ok(());
+    }
+    let diffs = v2x_record::inputs::compare(dir, &out);
+    if diffs.is_empty() {
+        println!(
+            "replay of {} ({inputs} external inputs) is exact: summary.json (all but {}) and {} identical",
+            dir.display(),
+            v2x_record::inputs::TRANSPORT_FIELDS.join(", "),
+            v2x_record::inputs::EXACT_FILES.join(", ")
+        );
+        Ok(())
+    } else {
+        for d in &diffs {
+            eprintln!("  {d}");
+        }
+        bail!("the replay of {} differs from the recorded run in {} places (above)", dir.display(), diffs.len())
+    }
+}
+
+/// Write the outputs of a finished or failed run, print the summary, and exit as
+/// the run ended: 0, 2 on failure, 130 when interrupted.
+pub(crate) fn finish_run(
+    result: v2x_core::run::RunResult,
+    transport_stats: Option<ros2::TransportStats>,
+    failure: Option<ros2::Ros2Error>,
+    out: &Option<PathBuf>,
+    quiet: bool,
+) -> Result<()> {
+    let summary = match out {
+        Some(dir) => {
+            let mut extra = Vec::new();
+            if let Some(ts) = &transport_stats {
+                extra.push(("transport.json", (serde_json::to_string_pretty(ts)? + "\n").into_bytes()));
+            }
+            write_outputs(dir, &result, extra)?
+        }
+        None => Summary::of(&result),
+    };
+    if !quiet {
+        println!("{}", summary.human());
+        if let Some(dir) = out {
+            println!("  outputs in {}", dir.display());
+        }
+        for r in &result.sink_reports {
+            println!("  {r}");
+        }
+    }
+    if let Some(e) = &result.sink_error {
+        bail!("{e} (the other outputs are written)");
+    }
+    if let Some(e) = failure {
+        bail!("{e} (outputs gathered so far written, marked partial)");
+    }
+    if result.tainted {
+        let ts = transport_stats.as_ref();
+        eprintln!(
+            "error: the run is tainted: nodes acted on forged steps ({} answers to steps never sent, {} steps conflicting with one acted on; {} forged downlinks dropped); its outputs are written, marked \"tainted\": true, and must not be used",
+            ts.map_or(0, |t| t.answers_to_unsent_steps),
+            ts.map_or(0, |t| t.node_anomalies),
+            ts.map_or(0, |t| t.forged_downlinks)
+        );
+        std::process::exit(4);
+    }
+    if result.partial {
+        eprintln!("run interrupted at {:.3} s simulated; outputs marked partial", result.simulated_s);
+        std::process::exit(130);
+    }
+    nothing_measured(&summary)?;
+    Ok(())
+}
+
+/// A run in which no (beacon, receiver) pair was evaluated measured nothing: say why and
+/// exit 3 (the outputs are written, with `blr` null), never report success.
+pub(crate) fn nothing_measured(s: &Summary) -> Result<()> {
+    if s.pairs.intended == 0 {
+        eprintln!(
+            "error: nothing was measured: no (beacon, receiver) pair was evaluated ({} beacons generated after the warm-up with their deadline inside the run, {} vehicles); blr is null",
+            s.pairs.beacons_evaluated, s.vehicles
+        );
+        std::process::exit(3);
+    }
+    if s.awareness.pairs.intended == 0 {
+        eprintln!(
+            "warning: no pair within the awareness range ({} m): awareness.blr is null; the area-wide BLR is measured",
+            s.awareness.range_m.unwrap_or(0.0)
+        );
+    }
+    Ok(())
+}
+
+/// Tell the user what an external vehicle waits for before the run starts.
+pub(crate) fn announce_externals(sc: &Scenario, quiet: bool) {
+    if quiet {
+        return;
+    }
+    for e in &sc.external.vehicles {
+        let ty = match e.pose_type {
+            v2x_core::config::PoseType::Odometry => "nav_msgs/msg/Odometry",
+            v2x_core::config::PoseType::PoseStamped => "geometry_msgs/msg/PoseStamped",
+        };
+        eprintln!(
+            "external vehicle {}: waiting up to {} s for its first pose on {} ({ty}); payloads on /v2x/{}/tx, frames on /v2x/{}/rx",
+            e.id,
+            sc.external.first_pose_timeout_s,
+            e.pose_topic(),
+            e.id,
+            e.id
+        );
+    }
+}
+
+pub(crate) type Ros2Outcome = (v2x_core::run::RunResult, Option<ros2::TransportStats>, Option<ros2::Ros2Error>);
+
+pub(crate) fn ros2_outcome(
+    r: Result<(v2x_core::run::RunResult, ros2::TransportStats), ros2::Failure>,
+) -> Result<Ros2Outcome> {
+    match r {
+        Ok((r, ts)) => Ok((r, Some(ts), None)),
+        Err(ros2::Failure { error, partial }) => match partial {
+            Some(p) => {
+                let (r, ts) = *p;
+                Ok((r, Some(ts), Some(error)))
+            }
+            None => Err(error.into()),
+        },
+    }
+}
