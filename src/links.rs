@@ -19,6 +19,6 @@ impl LinkPool for RayonLinks {
     }
 
     fn for_each(&self, pieces: &mut [LinkPiece<'_>], f: &(dyn Fn(&mut LinkPiece<'_>) + Sync)) {
-        pieces.par_iter_mut().for_each(|p| f(p));
+        pieces.par_iter_mut().for_each(f);
     }
 }

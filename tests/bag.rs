@@ -60,7 +60,9 @@ const ARGS: [&str; 8] = ["--vehicles", "20", "--duration", "5", "--seed", "3", "
 fn both_transports_record_the_same_bytes_and_recording_changes_no_result() {
     let d = tempfile::tempdir().unwrap();
     let (direct, ros2, plain) = (d.path().join("direct"), d.path().join("ros2"), d.path().join("plain"));
-    let rec = |a: &[&str]| -> Vec<String> { a.iter().map(|s| s.to_string()).chain(["--record".to_string()]).collect() };
+    let rec = |a: &[&str]| -> Vec<String> {
+        a.iter().map(std::string::ToString::to_string).chain(["--record".to_string()]).collect()
+    };
     let args: Vec<String> = rec(&ARGS);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     ok(&run("direct", &direct, &args, 150), "direct run with --record");

@@ -144,8 +144,8 @@ fn snr_threshold_decides_an_isolated_link() {
         h.run_all();
         assert_eq!(h.decoded(1, r), expect, "distance {d} m");
         let m = &h.ch.metrics;
-        assert_eq!(m.frames.decoded, expect as u64);
-        assert_eq!(m.receptions.below_snr, !expect as u64);
+        assert_eq!(m.frames.decoded, u64::from(expect));
+        assert_eq!(m.receptions.below_snr, u64::from(!expect));
         // Reported values at the receiver.
         if expect {
             let rx =
@@ -172,7 +172,7 @@ fn without_interference_the_sinr_is_the_snr_and_the_higher_threshold_decides() {
         h.run_all();
         assert_eq!(h.decoded(1, r), expect, "distance {d} m");
         // Too weak even without interference is not a collision.
-        assert_eq!(h.ch.metrics.receptions.below_snr, !expect as u64);
+        assert_eq!(h.ch.metrics.receptions.below_snr, u64::from(!expect));
         assert_eq!(h.ch.metrics.receptions.sinr_collision, 0);
     }
 }
@@ -402,7 +402,7 @@ fn capture_lets_a_stronger_frame_take_the_receiver_within_the_preamble() {
         assert!(!h.decoded(1, a), "A is lost either way");
         assert_eq!(h.decoded(1, c), b_gets_c, "capture {capture}, {delay_us} µs");
         let r = h.ch.metrics.receptions;
-        assert_eq!(r.receiver_busy, !b_gets_c as u64, "{r:?}");
+        assert_eq!(r.receiver_busy, u64::from(!b_gets_c), "{r:?}");
     }
 }
 

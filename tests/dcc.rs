@@ -16,9 +16,9 @@ use v2x_core::time::{SimDuration, SimTime};
 /// −85 dBm), no RSUs, plain CSMA (fixed CW 15, no retransmissions), the given policy and
 /// beacon size.
 fn cluster(n: u32, beacon_bytes: u32, policy: &str, duration_s: f64, seed: u64) -> Arc<Scenario> {
-    let side = (n as f64).sqrt().ceil() as u32;
+    let side = f64::from(n).sqrt().ceil() as u32;
     let ps: Vec<String> =
-        (0..n).map(|i| format!("[{}, {}]", (i % side) as f64 * 2.0, (i / side) as f64 * 2.0)).collect();
+        (0..n).map(|i| format!("[{}, {}]", f64::from(i % side) * 2.0, f64::from(i / side) * 2.0)).collect();
     let text = format!(
         "seed = {seed}\nduration_s = {duration_s}\nrate_policy = \"{policy}\"\n\
          [vehicles]\ncount = {n}\nmobility = \"static\"\npositions = [{}]\n[rsus]\ncount = 0\n\
@@ -80,7 +80,7 @@ fn reactive_dcc_walks_its_states_as_the_cbr_crosses_the_thresholds() {
     let mut walk: Vec<usize> = vec![0];
     let mut told: Vec<f64> = vec![];
     let net = run_windows(sc.clone(), |net, t, cbrs| {
-        told.push(cbrs.iter().sum::<f64>() / v as f64);
+        told.push(cbrs.iter().sum::<f64>() / f64::from(v));
         for j in 0..v {
             let m = &mut replay[j as usize];
             let before = m.state();
@@ -114,23 +114,23 @@ fn limeric_settles_at_its_equilibrium_cbr() {
     let sc = cluster(40, 1500, "dcc-adaptive", 40.0, 5);
     let p = DccAdaptiveConfig::default();
     let n = sc.vehicles;
-    let want = Limeric::equilibrium_cbr(&p, n as f64);
+    let want = Limeric::equilibrium_cbr(&p, f64::from(n));
     assert!((want - 0.51).abs() < 1e-9, "{want}");
     let t_on = sc.phy.airtime.as_secs_f64();
-    let want_rate = want / n as f64 / t_on;
+    let want_rate = want / f64::from(n) / t_on;
     let from = SimTime::ZERO + SimDuration::from_secs_f64(20.0);
     let (mut sum, mut count) = (0.0, 0);
     let mut rates = vec![];
     let mut net = run_windows(sc.clone(), |net, t, cbrs| {
         if t >= from {
-            sum += cbrs.iter().sum::<f64>() / n as f64;
+            sum += cbrs.iter().sum::<f64>() / f64::from(n);
             count += 1;
         }
         if t.as_secs_f64() > 39.9 {
             rates = (0..n).map(|j| rate_of(net, j)).collect();
         }
     });
-    let mean = sum / count as f64;
+    let mean = sum / f64::from(count);
     // Tolerance: frames that overlap (same-slot starts) count once in the busy time,
     // which the closed form ignores; and the CBR fluctuates by a beacon or two per
     // window. Measured: 0.507 (seed 5).
@@ -139,7 +139,7 @@ fn limeric_settles_at_its_equilibrium_cbr() {
         assert!((r / want_rate - 1.0).abs() < 0.1, "vehicle {j}: {r} Hz, equilibrium {want_rate} Hz");
     }
     // Every vehicle runs its own loop on its own measurements, and they agree.
-    let spread = rates.iter().cloned().fold(f64::MIN, f64::max) - rates.iter().cloned().fold(f64::MAX, f64::min);
+    let spread = rates.iter().copied().fold(f64::MIN, f64::max) - rates.iter().copied().fold(f64::MAX, f64::min);
     assert!(spread < 0.1 * want_rate, "rates {rates:?}");
     assert!(rate_of(&mut net, 0) > 1.0);
 }

@@ -36,7 +36,8 @@ fn every_mechanism_on_is_deterministic_at_every_radius() {
 #[test]
 fn dense_static_cluster_drives_the_rate_game_to_2_hz() {
     // 50 vehicles within 40 m, deterministic LOS: everyone hears everyone, N_est ≈ 49.
-    let ps: Vec<String> = (0..50).map(|i| format!("[{}, {}]", (i % 10) as f64 * 4.0, (i / 10) as f64 * 4.0)).collect();
+    let ps: Vec<String> =
+        (0..50).map(|i| format!("[{}, {}]", f64::from(i % 10) * 4.0, f64::from(i / 10) * 4.0)).collect();
     let text = format!(
         "duration_s = 6.0\n[vehicles]\ncount = 50\nmobility = \"static\"\npositions = [{}]\n[rsus]\ncount = 0\n\
          [propagation]\nlos_model = \"always-los\"\nlos_sigma_db = 0.0\n",
@@ -134,6 +135,6 @@ fn turn_probabilities_are_respected() {
             }
         }
     }
-    let frac = st as f64 / (st + turns) as f64;
+    let frac = f64::from(st) / f64::from(st + turns);
     assert!((frac - 0.70).abs() < 0.02, "straight fraction {frac}");
 }

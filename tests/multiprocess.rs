@@ -293,7 +293,7 @@ fn membership_refuses_and_names_what_is_wrong() {
     let mut args_b = vec!["channel", "--quiet", "--run-id", "runB", "--out", b.to_str().unwrap()];
     args_b.extend(["--vehicles", "6", "--duration", "4", "--seed", "4"]);
     let chb = spawn(v2x(27, &args_b));
-    std::thread::sleep(Duration::from_millis(1000));
+    std::thread::sleep(Duration::from_secs(1));
     let o = finish(spawn(v2x(27, &["nodes", "--ids", "all"])), Duration::from_secs(30));
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("several runs on this domain (runA, runB): pass --run-id"), "{}", stderr(&o));
@@ -324,7 +324,7 @@ fn a_killed_node_process_is_named_and_ends_the_run() {
     let ch = spawn(v2x(28, &args));
     let keep = spawn(v2x(28, &["nodes", "--ids", "veh_0-9,rsu_0-3", "--quiet"]));
     let mut victim = spawn(v2x(28, &["nodes", "--ids", "veh_10-19", "--quiet"]));
-    std::thread::sleep(Duration::from_millis(3000));
+    std::thread::sleep(Duration::from_secs(3));
     victim.kill().unwrap();
     let t0 = Instant::now();
     let o = finish(ch, Duration::from_secs(60));
@@ -390,7 +390,7 @@ fn sigterm_and_sighup_end_runs_like_ctrl_c() {
         let out = d.path().join(format!("{role}{sig}"));
         let mut args = vec![role, "--quiet", "--out", out.to_str().unwrap(), "--pace", "realtime"];
         args.extend(["--vehicles", "5", "--duration", "60"]);
-        let domain = 30 + (sig == "-HUP") as u16 + 2 * (role == "channel") as u16;
+        let domain = 30 + u16::from(sig == "-HUP") + 2 * u16::from(role == "channel");
         let ch = spawn(v2x(domain, &args));
         let nodes = (role == "channel").then(|| spawn(v2x(domain, &["nodes", "--ids", "all", "--quiet"])));
         std::thread::sleep(Duration::from_millis(2500));

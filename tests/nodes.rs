@@ -55,14 +55,14 @@ fn run_timers(n: &mut impl NodeMachine, until: SimTime) -> Vec<Uplink> {
     out
 }
 
-const MANY: &str = r#"
+const MANY: &str = r"
     [area]
     radius_m = 250.0
     [vehicles]
     count = 60
     [mechanisms]
     rsu_relaying = false
-"#;
+";
 
 #[test]
 fn rate_game_drops_to_2_hz_above_44_and_returns_below() {
@@ -277,12 +277,12 @@ fn without_an_rsu_every_beacon_is_retransmitted_three_times() {
     assert_eq!(r.metrics.frames.retransmissions, 0);
 }
 
-const RSU: &str = r#"
+const RSU: &str = r"
     [area]
     radius_m = 250.0
     [vehicles]
     count = 10
-"#;
+";
 
 #[test]
 fn rsu_relays_once_suppresses_duplicates_and_ages_out() {

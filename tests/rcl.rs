@@ -56,8 +56,8 @@ fn inside_lo_netns(name: &str) -> bool {
 
 /// The rclpy venv and the colcon workspace, if set up.
 fn stack() -> Option<(PathBuf, PathBuf)> {
-    let venv = std::env::var_os("V2X_RCL_VENV").map(PathBuf::from).unwrap_or_else(|| root().join("target/rcl/venv"));
-    let ws = std::env::var_os("V2X_RCL_WS").map(PathBuf::from).unwrap_or_else(|| root().join("target/rcl/ws"));
+    let venv = std::env::var_os("V2X_RCL_VENV").map_or_else(|| root().join("target/rcl/venv"), PathBuf::from);
+    let ws = std::env::var_os("V2X_RCL_WS").map_or_else(|| root().join("target/rcl/ws"), PathBuf::from);
     let ok = venv.join("bin/python").exists() && ws.join("install/setup.sh").exists();
     if !ok {
         assert!(
@@ -199,7 +199,7 @@ fn stack_args(report: &Path, qos: &str, kind: &str, topic: &str) -> Vec<String> 
         "--report",
     ]
     .iter()
-    .map(|s| s.to_string())
+    .map(std::string::ToString::to_string)
     .chain([report.display().to_string()])
     .collect()
 }

@@ -33,7 +33,7 @@ fn positions(ps: &[(f64, f64)]) -> String {
 /// Returns the per-window CBR of t >= 2.5 s (every vehicle has switched by 2 s and
 /// sent its first 2 Hz beacon by 2.5 s).
 fn cbr_after_switch(seed: u64, timing: &str) -> Vec<f64> {
-    let ps: Vec<(f64, f64)> = (0..40).map(|i| ((i % 8) as f64 * 3.0, (i / 8) as f64 * 3.0)).collect();
+    let ps: Vec<(f64, f64)> = (0..40).map(|i| (f64::from(i % 8) * 3.0, f64::from(i / 8) * 3.0)).collect();
     let text = format!(
         "seed = {seed}\nduration_s = 10.0\n[vehicles]\ncount = 40\nmobility = \"static\"\npositions = [{}]\n\
          [rsus]\ncount = 0\n[propagation]\nlos_model = \"always-los\"\nlos_sigma_db = 0.0\n\
@@ -62,7 +62,7 @@ fn beacon_phases_stay_spread_after_a_rate_switch() {
     let bound = 20.0 * 420e-6 / 0.1;
     for seed in [1, 2, 3] {
         let w = cbr_after_switch(seed, "");
-        let max = w.iter().cloned().fold(0.0, f64::max);
+        let max = w.iter().copied().fold(0.0, f64::max);
         let mean = w.iter().sum::<f64>() / w.len() as f64;
         assert!((mean - 8.0 * 420e-6 / 0.1).abs() < 0.004, "seed {seed}: mean CBR {mean}");
         assert!(max <= bound, "seed {seed}: a window reaches CBR {max} > {bound}: phases collapsed");
@@ -76,7 +76,7 @@ fn the_first_versions_game_timing_collapses_the_phases() {
     // beacons of each 500 ms period land in one window (CBR 40 · 0.0042 = 0.168) and
     // the four others are empty.
     let w = cbr_after_switch(1, "clock = \"aligned\"\non_rate_change = \"keep-phase\"");
-    let max = w.iter().cloned().fold(0.0, f64::max);
+    let max = w.iter().copied().fold(0.0, f64::max);
     assert!(max > 20.0 * 420e-6 / 0.1, "max {max}");
     assert!(max > 0.9 * 40.0 * 420e-6 / 0.1, "all beacons in one window: {max}");
     let empty = w.iter().filter(|&&c| c == 0.0).count();
@@ -224,7 +224,7 @@ fn a_vehicle_whose_relay_was_lost_is_acknowledged_by_the_next_one() {
     for (msg, &(last, first_ack)) in &per {
         if let Some(a) = first_ack {
             assert_eq!(last, a, "beacon {msg}: retransmitted after the implicit ACK of attempt {a}");
-            acked_after_retx += (a > 0) as u32;
+            acked_after_retx += u32::from(a > 0);
         }
     }
     assert!(acked_after_retx > 20, "retransmissions were acknowledged: {acked_after_retx}");

@@ -54,7 +54,7 @@ fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
     ] {
         for ext in ["png", "svg"] {
             let p = out.join("figures").join(format!("{fig}.{ext}"));
-            assert!(std::fs::metadata(&p).map(|m| m.len() > 1000).unwrap_or(false), "{} missing", p.display());
+            assert!(std::fs::metadata(&p).is_ok_and(|m| m.len() > 1000), "{} missing", p.display());
         }
     }
     let svg = std::fs::read_to_string(out.join("figures/blr_vs_vehicles_250m.svg")).unwrap();

@@ -340,7 +340,7 @@ fn isolated_prr(d: f64) -> f64 {
 /// 20 m to 1500 m along a ray (they never transmit: relaying is off). Returns, per
 /// RSU, its distance and the fraction of the vehicle's frames it decoded.
 fn isolated_link(seed: u64, duration_s: f64, rate_hz: f64, shadowing: &str) -> Vec<(f64, f64)> {
-    let ds: Vec<f64> = (1..=75).map(|k| 20.0 * k as f64).collect();
+    let ds: Vec<f64> = (1..=75).map(|k| 20.0 * f64::from(k)).collect();
     let rsus: Vec<(f64, f64)> = ds.iter().map(|&d| (d * 0.6, d * 0.8)).collect();
     let text = format!(
         "seed = {seed}\nduration_s = {duration_s}\n[area]\nradius_m = 1600.0\n[vehicles]\ncount = 1\nmobility = \"static\"\n\
@@ -437,7 +437,7 @@ fn line_model_bounds(xs: &[f64], energy_cs: bool, p_s: f64) -> Vec<(f64, f64, f6
     let (sens, th, noise, lam, t) = (nf + 3.3, mw(5.0), mw(nf), 10.0, 420e-6);
     let cs = if energy_cs { -85.0 } else { sens };
     let missed_g: f64 = (0..16)
-        .map(|b| 52e-6 + b as f64 * 10e-6)
+        .map(|b| 52e-6 + f64::from(b) * 10e-6)
         .filter(|&c| c < t)
         .map(|c| ((t - c).powi(2) + (t * t - c * c) / 2.0) / 16.0)
         .sum::<f64>()
@@ -470,7 +470,7 @@ fn line_model_bounds(xs: &[f64], energy_cs: bool, p_s: f64) -> Vec<(f64, f64, f6
                     }
                     k
                 } else {
-                    lam * t * ((lock || kill) as u8 as f64 + kill as u8 as f64)
+                    lam * t * (f64::from(u8::from(lock || kill)) + f64::from(u8::from(kill)))
                 };
                 ks.push(k);
             }
@@ -490,7 +490,7 @@ fn prr_on_a_loaded_highway_follows_the_sensing_and_receiving_range_model() {
     // emulator's own prr_distance output, in 50 m bins, over 40 seeds; the model
     // averaged over the same pairs. Tolerance: within the bracket of the model's bounds,
     // widened by 3.5 standard errors over seeds.
-    let xs: Vec<f64> = (0..81).map(|k| 50.0 * (k as f64 - 40.0)).collect();
+    let xs: Vec<f64> = (0..81).map(|k| 50.0 * (f64::from(k) - 40.0)).collect();
     for cs in ["receiver-busy", "energy"] {
         let mut per_seed: Vec<BTreeMap<u64, f64>> = Vec::new();
         for seed in 0..40 {
@@ -529,7 +529,7 @@ fn prr_on_a_loaded_highway_follows_the_sensing_and_receiving_range_model() {
                 prr >= lo - 3.5 * se && prr <= hi + 3.5 * se,
                 "{cs}, d = {d} m: PRR {prr:.4} ± {se:.4} outside the model's [{lo:.4}, {hi:.4}]"
             );
-            far_checked += (d >= 700 && hi > 0.0) as u32;
+            far_checked += u32::from(d >= 700 && hi > 0.0);
         }
         assert!(far_checked >= 7, "the hidden-terminal range was checked");
     }

@@ -154,8 +154,8 @@ pub(crate) struct Ros2Args {
 
 impl Ros2Args {
     pub(crate) fn options(&self, sc: &Scenario) -> Result<Ros2Options> {
-        let pace: Pace = self.pace.parse().map_err(anyhow::Error::msg)?;
-        let (domain_id, env_discovery) = v2x_ros2::dds::from_env().map_err(anyhow::Error::msg)?;
+        let pace: Pace = self.pace.parse()?;
+        let (domain_id, env_discovery) = v2x_ros2::dds::from_env()?;
         let mut o = Ros2Options::new(pace, domain_id, discovery_from(self.discovery, env_discovery));
         o.node_timeout = secs("--node-timeout", self.node_timeout, 3600.0)?;
         o.start_timeout = secs("--start-timeout", self.start_timeout, 3600.0)?;
@@ -181,7 +181,7 @@ impl Ros2Args {
                 bail!("--run-id {id:?}: 1 to 64 letters, digits, '-' or '_'");
             }
         }
-        o.run_id = self.run_id.clone();
+        o.run_id.clone_from(&self.run_id);
         o.stall = match &self.fault_stall {
             None => None,
             Some(spec) => {
@@ -235,7 +235,7 @@ pub(crate) struct SurfaceArgs {
 
 impl SurfaceArgs {
     /// The sinks asked for, created (a bad directory fails before the run).
-    pub(crate) fn sinks(&self, sc: &Arc<Scenario>, out: &Option<PathBuf>) -> Result<v2x_core::stream::Sinks> {
+    pub(crate) fn sinks(&self, sc: &Arc<Scenario>, out: Option<&PathBuf>) -> Result<v2x_core::stream::Sinks> {
         let mut sinks = v2x_core::stream::Sinks::default();
         if let Some(dir) = &self.record {
             let dir = match (dir, out) {

@@ -46,10 +46,10 @@ pub(crate) fn cmd_channel(a: ChannelArgs) -> Result<()> {
         }
     };
     announce_externals(&sc, a.quiet);
-    let sinks = a.surface.sinks(&sc, &a.out)?;
+    let sinks = a.surface.sinks(&sc, a.out.as_ref())?;
     let (result, transport_stats, failure) = ros2_outcome(ros2::run_channel(sc, opts, sinks, stop, show))?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    finish_run(result, transport_stats, failure, &a.out, a.quiet)
+    finish_run(result, transport_stats, failure, a.out.as_ref(), a.quiet)
 }

@@ -26,12 +26,12 @@ pub(crate) struct EchoArgs {
 }
 
 pub(crate) fn cmd_echo(a: EchoArgs) -> Result<()> {
-    let (domain_id, env_discovery) = v2x_ros2::dds::from_env().map_err(anyhow::Error::msg)?;
+    let (domain_id, env_discovery) = v2x_ros2::dds::from_env()?;
     let timeout = secs("--timeout", a.timeout, 1e6)?;
     let stop = stop_on_signals("stopping");
     let n =
         ros2::echo(&a.topic, a.count, timeout, domain_id, discovery_from(a.discovery, env_discovery), stop, |line| {
-            println!("{line}")
+            println!("{line}");
         })?;
     eprintln!("echo: {n} messages on {}", a.topic);
     Ok(())

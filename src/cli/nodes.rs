@@ -34,8 +34,8 @@ pub(crate) struct NodesArgs {
 }
 
 pub(crate) fn cmd_nodes(a: NodesArgs) -> Result<()> {
-    let ids: IdSpec = a.ids.parse().map_err(anyhow::Error::msg)?;
-    let (domain_id, env_discovery) = v2x_ros2::dds::from_env().map_err(anyhow::Error::msg)?;
+    let ids: IdSpec = a.ids.parse()?;
+    let (domain_id, env_discovery) = v2x_ros2::dds::from_env()?;
     if let Some(id) = &a.run_id {
         if !ros2::wire::valid_run_id(id) {
             bail!("--run-id {id:?}: 1 to 64 letters, digits, '-' or '_'");

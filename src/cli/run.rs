@@ -80,7 +80,7 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
             ros2::wire::name_list(&sc, sc.emulated..sc.vehicles)
         );
     }
-    let sinks = a.surface.sinks(&sc, &a.out)?;
+    let sinks = a.surface.sinks(&sc, a.out.as_ref())?;
     let stop = stop_on_signals("finishing the run and writing partial outputs");
     let bar = progress_bar(a.quiet, config.duration_s);
     let show = |t: v2x_core::time::SimTime| {
@@ -117,7 +117,7 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    finish_run(result, transport_stats, failure, &a.out, a.quiet)
+    finish_run(result, transport_stats, failure, a.out.as_ref(), a.quiet)
 }
 
 /// `v2x-emu run --transport direct --replay DIR`: run the recorded inputs again, write
@@ -190,7 +190,7 @@ pub(crate) fn finish_run(
     result: v2x_core::run::RunResult,
     transport_stats: Option<ros2::TransportStats>,
     failure: Option<ros2::Ros2Error>,
-    out: &Option<PathBuf>,
+    out: Option<&PathBuf>,
     quiet: bool,
 ) -> Result<()> {
     let summary = match out {

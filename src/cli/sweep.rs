@@ -27,14 +27,14 @@ pub(crate) struct SweepArgs {
 
 pub(crate) fn cmd_sweep(a: SweepArgs) -> Result<()> {
     use v2x_emu::lab::sweep::{self, SweepConfig};
-    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZero::get));
     if jobs == 0 || jobs > 1024 {
         bail!("--jobs {jobs}: allowed range is [1, 1024]");
     }
     let (sw, origin_dir) = match &a.config {
         Some(p) => {
             let text = v2x_record::files::read_text_file(p)?;
-            (SweepConfig::from_toml_str(&text, &p.display().to_string())?, p.parent().map(|d| d.to_path_buf()))
+            (SweepConfig::from_toml_str(&text, &p.display().to_string())?, p.parent().map(std::path::Path::to_path_buf))
         }
         None => (
             SweepConfig::from_toml_str(include_str!("../../config/sweeps/paper.toml"), "config/sweeps/paper.toml")?,

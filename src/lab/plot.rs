@@ -215,7 +215,7 @@ where
     }
     let circle: Vec<(f64, f64)> = (0..=360)
         .map(|d| {
-            let a = (d as f64).to_radians();
+            let a = f64::from(d).to_radians();
             (l.radius_m * a.cos(), l.radius_m * a.sin())
         })
         .collect();

@@ -64,14 +64,14 @@ pub enum Hosting {
 fn frames_on_air_bound(sc: &Scenario) -> u64 {
     let max_rate = sc.max_rate_hz;
     let airtime = sc.phy.airtime_for(crate::config::MAX_AIR_BYTES.min(sc.beacon_bytes * 4)).as_secs_f64();
-    (sc.nodes() as f64 * max_rate * 4.0 * airtime).ceil() as u64 + 64
+    (f64::from(sc.nodes()) * max_rate * 4.0 * airtime).ceil() as u64 + 64
 }
 
 /// The memory a run of `sc` needs, by part: everything that grows with the number of
 /// vehicles, the simulated time and the deadline, plus a fixed base.
 pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
-    let v = sc.vehicles as u64;
-    let n = sc.nodes() as u64;
+    let v = u64::from(sc.vehicles);
+    let n = u64::from(sc.nodes());
     let secs = sc.end.as_secs_f64();
     let max_rate = sc.max_rate_hz;
     let deadline = sc.deadline.as_secs_f64();
@@ -100,11 +100,11 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
             8 * (crate::metrics::Histogram::MAX_BINS.min(per(deadline * 1e6) + 1) + 2 * 600_001),
         ),
         (
-            format!("CBR windows ({n} nodes × {} s)", secs),
+            format!("CBR windows ({n} nodes × {secs} s)"),
             2 * 8 * n * (per(secs / sc.cbr_window.as_secs_f64().max(1e-9)) + 1),
         ),
         (
-            format!("state samples for timeseries.csv ({n} nodes × {} s)", secs),
+            format!("state samples for timeseries.csv ({n} nodes × {secs} s)"),
             2 * 64 * n * (per(secs / sc.state_interval.as_secs_f64().max(1e-9)) + 1),
         ),
         ("process".into(), 24 * MIB),
@@ -112,7 +112,7 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
     if sc.propagation.shadowing() == Shadowing::Correlated {
         parts.push((format!("correlated links ({n}² / 2)"), 16 * n * n / 2));
     }
-    let ext = (sc.vehicles - sc.emulated) as u64;
+    let ext = u64::from(sc.vehicles - sc.emulated);
     if ext > 0 {
         let polls = per(secs / sc.external.poll.as_secs_f64().max(1e-9));
         parts.push((format!("input record ({ext} external vehicles)"), ext * polls * 96));
@@ -122,7 +122,7 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
         // the channel's per-node endpoints; plus the DDS participant itself.
         parts.push((
             format!("ROS 2 nodes and DDS ({hosted} hosted, {n} in the scenario)"),
-            48 * MIB + 2 * MIB * hosted as u64 + MIB * n,
+            48 * MIB + 2 * MIB * u64::from(hosted) + MIB * n,
         ));
     }
     parts.sort_by_key(|p| std::cmp::Reverse(p.1));
@@ -204,7 +204,7 @@ mod tests {
         let dl = estimate(
             &sc(&|c| {
                 c.metrics.deadline_s = 3600.0;
-                c.duration_s = 4000.0
+                c.duration_s = 4000.0;
             }),
             Hosting::Direct,
         );

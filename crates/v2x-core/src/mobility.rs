@@ -197,8 +197,8 @@ impl Manhattan {
             t: self.t0,
             x_m: self.pos.0,
             y_m: self.pos.1,
-            vx_mps: self.dir.0 as f64 * self.speed_mps,
-            vy_mps: self.dir.1 as f64 * self.speed_mps,
+            vx_mps: f64::from(self.dir.0) * self.speed_mps,
+            vy_mps: f64::from(self.dir.1) * self.speed_mps,
         }
     }
 
@@ -211,7 +211,7 @@ impl Manhattan {
     fn plan(&mut self, p: &ManhattanParams) {
         let g = &p.grid;
         let sp = g.spacing_m;
-        let (dx, dy) = (self.dir.0 as f64, self.dir.1 as f64);
+        let (dx, dy) = (f64::from(self.dir.0), f64::from(self.dir.1));
         // Coordinate along the direction of travel, and the line's fixed coordinate.
         let (s, c, d) = if self.dir.0 != 0 { (self.pos.0, self.pos.1, dx) } else { (self.pos.1, self.pos.0, dy) };
         let q = s / sp;
@@ -238,8 +238,9 @@ impl Manhattan {
             let right = (d.1, -d.0);
             let options = [straight, left, right];
             let g = &p.grid;
-            let stays =
-                |o: (i8, i8)| g.inside(self.pos.0 + o.0 as f64 * g.spacing_m, self.pos.1 + o.1 as f64 * g.spacing_m);
+            let stays = |o: (i8, i8)| {
+                g.inside(self.pos.0 + f64::from(o.0) * g.spacing_m, self.pos.1 + f64::from(o.1) * g.spacing_m)
+            };
             let u: f64 = self.rng.random();
             self.dir = match p.boundary {
                 BoundaryRule::Reflect => {

@@ -88,7 +88,7 @@ pub fn noise_floor_dbm(noise_density_dbm_hz: f64, bandwidth_hz: f64, noise_figur
 
 /// T_tx = bytes·8 / rate + overhead, rounded to the ns.
 pub fn airtime(bytes: u32, data_rate_bps: f64, overhead_us: f64) -> SimDuration {
-    SimDuration::from_secs_f64(bytes as f64 * 8.0 / data_rate_bps + overhead_us * 1e-6)
+    SimDuration::from_secs_f64(f64::from(bytes) * 8.0 / data_rate_bps + overhead_us * 1e-6)
 }
 
 /// SINR of a signal over noise plus interference, all in mW, as dB.

@@ -204,7 +204,7 @@ impl Propagation {
                     }
                 }
                 let w: f64 = rng.sample(StandardNormal);
-                mem.z = (rho * mem.z as f64 + (1.0 - rho * rho).sqrt() * w) as f32;
+                mem.z = (rho * f64::from(mem.z) + (1.0 - rho * rho).sqrt() * w) as f32;
                 mem.odo_m = odo_m;
             }
             if self.model != LosModel::Tr37885 {
@@ -212,7 +212,7 @@ impl Propagation {
             }
         }
         let s = if mem.los { self.los } else { self.nlos };
-        let exponent = s.ln_gain_d0 - s.exponent * distance_m.max(self.d0_m).ln() - s.sigma_np * mem.z as f64;
+        let exponent = s.ln_gain_d0 - s.exponent * distance_m.max(self.d0_m).ln() - s.sigma_np * f64::from(mem.z);
         (mem.los, exponent.exp())
     }
 }
@@ -267,11 +267,11 @@ mod tests {
         for k in 0..n {
             let mut rng = rand_pcg::Pcg64Mcg::new(k as u128 * 2 + 1);
             let (los, _) = p.draw_gain_correlated(&mut mem, k as f64 * 5.0, 120.0, false, &mut rng);
-            zs.push(mem.z as f64);
+            zs.push(f64::from(mem.z));
             if prev_los == Some(los) {
                 keep += 1;
             }
-            los_n += los as usize;
+            los_n += usize::from(los);
             prev_los = Some(los);
         }
         let mean = zs.iter().sum::<f64>() / n as f64;
@@ -329,10 +329,10 @@ mod tests {
                 nl += 1;
             }
         }
-        let mean = s / nl as f64;
-        let sd = (s2 / nl as f64 - mean * mean).sqrt();
+        let mean = s / f64::from(nl);
+        let sd = (s2 / f64::from(nl) - mean * mean).sqrt();
         assert!((sd - 4.0).abs() < 0.15, "sd {sd}");
-        let frac_nlos = nl as f64 / n as f64;
+        let frac_nlos = f64::from(nl) / f64::from(n);
         let expect = 1.0 - p.p_los(300.0);
         assert!((frac_nlos - expect).abs() < 0.02, "{frac_nlos} vs {expect}");
     }

@@ -39,14 +39,14 @@ pub fn derive(seed: u64, stream: Stream, indices: &[u64]) -> u64 {
 
 /// The node's own stream of the given kind (ChaCha8, seeded from the derived key).
 pub fn node_rng(seed: u64, stream: Stream, node: u32) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(derive(seed, stream, &[node as u64]))
+    ChaCha8Rng::seed_from_u64(derive(seed, stream, &[u64::from(node)]))
 }
 
 /// The key of one transmission: (transmitter, its n-th transmission). Each of its
 /// links then draws from [`LinkRng::new`]`(frame_key, receiver)`.
 #[inline]
 pub fn frame_key(seed_key: u64, tx: u32, tx_seq: u64) -> u64 {
-    mix64(seed_key ^ mix64(tx_seq ^ ((tx as u64) << 40)))
+    mix64(seed_key ^ mix64(tx_seq ^ (u64::from(tx) << 40)))
 }
 
 /// The draws of one (transmission, receiver) link: a counter-based stream, the k-th
@@ -64,7 +64,7 @@ impl LinkRng {
     /// The stream of receiver `rx` of the transmission keyed `frame_key`.
     #[inline]
     pub fn new(frame_key: u64, rx: u32) -> LinkRng {
-        LinkRng { state: mix64(frame_key ^ (rx as u64).wrapping_mul(0xD6E8_FEB8_6659_FD93)) }
+        LinkRng { state: mix64(frame_key ^ u64::from(rx).wrapping_mul(0xD6E8_FEB8_6659_FD93)) }
     }
 }
 
@@ -109,11 +109,11 @@ impl std::hash::Hasher for IdHasher {
     }
     fn write(&mut self, bytes: &[u8]) {
         for &b in bytes {
-            self.0 = (self.0 << 8 | b as u64).rotate_left(5);
+            self.0 = (self.0 << 8 | u64::from(b)).rotate_left(5);
         }
     }
     fn write_u32(&mut self, i: u32) {
-        self.0 = self.0.rotate_left(32) ^ i as u64;
+        self.0 = self.0.rotate_left(32) ^ u64::from(i);
     }
     fn write_u64(&mut self, i: u64) {
         self.0 ^= i;
@@ -164,7 +164,7 @@ mod tests {
             sxy += (x - 0.5) * (prev - 0.5);
             prev = x;
         }
-        let nf = n as f64;
+        let nf = f64::from(n);
         let mean = s / nf;
         let var = s2 / nf - mean * mean;
         assert!((mean - 0.5).abs() < 5.0 * (1.0 / 12.0 / nf).sqrt(), "mean {mean}");

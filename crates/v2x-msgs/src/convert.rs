@@ -40,7 +40,7 @@ impl Time {
         if self.sec < 0 || self.nanosec >= 1_000_000_000 {
             return Err(bad(msg, field, format!("{}s {}ns", self.sec, self.nanosec), "sec >= 0, nanosec < 1e9"));
         }
-        Ok(SimTime(self.sec as u64 * 1_000_000_000 + self.nanosec as u64))
+        Ok(SimTime(self.sec as u64 * 1_000_000_000 + u64::from(self.nanosec)))
     }
 }
 
@@ -349,7 +349,7 @@ mod tests {
         let w: Frame = (&f).into();
         assert_eq!(w.to_proto().unwrap(), f);
         let e = Frame { kind: 9, ..w.clone() }.to_proto().unwrap_err();
-        assert!(e.to_string().contains("kind") && e.to_string().contains("9"));
+        assert!(e.to_string().contains("kind") && e.to_string().contains('9'));
         assert!(Frame { air_bytes: 0, ..w.clone() }.to_proto().is_err());
         assert!(Frame { speed_mps: f64::NAN, ..w }.to_proto().is_err());
     }

@@ -95,7 +95,7 @@ pub fn area_lines(sc: &Scenario) -> (Vec<XY>, Vec<XY>) {
     }
     let circle = (0..180)
         .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / 180.0;
+            let a = f64::from(i) * std::f64::consts::TAU / 180.0;
             (g.radius_m * a.cos(), g.radius_m * a.sin())
         })
         .collect();

@@ -85,7 +85,7 @@ fn nested(spec: &MsgSpec) -> Vec<String> {
         .iter()
         .filter_map(|(_, t)| {
             let b = parse_type(t).base;
-            b.contains('/').then(|| split(b).map(|(p, n)| format!("{p}/msg/{n}")).unwrap_or_else(|| b.to_string()))
+            b.contains('/').then(|| split(b).map_or_else(|| b.to_string(), |(p, n)| format!("{p}/msg/{n}")))
         })
         .collect()
 }

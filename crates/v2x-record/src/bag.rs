@@ -295,13 +295,13 @@ impl BagWriter {
                     PoseType::Odometry => cdr_bytes(&msgs::Odometry {
                         header,
                         child_frame_id: "base_link".into(),
-                        pose: msgs::PoseWithCovariance { pose: pose_msg, covariance: Default::default() },
+                        pose: msgs::PoseWithCovariance { pose: pose_msg, covariance: msgs::Covariance::default() },
                         twist: msgs::TwistWithCovariance {
                             twist: msgs::Twist {
                                 linear: msgs::Vector3 { x: speed, y: 0.0, z: 0.0 },
                                 angular: msgs::Vector3::default(),
                             },
-                            covariance: Default::default(),
+                            covariance: msgs::Covariance::default(),
                         },
                     }),
                     PoseType::PoseStamped => cdr_bytes(&msgs::PoseStamped { header, pose: pose_msg }),
@@ -415,12 +415,12 @@ impl BagWriter {
         md.insert("serialized_metadata".to_string(), meta.clone());
         md.insert("ROS_DISTRO".to_string(), "jazzy".to_string());
         w.write_metadata(&mcap::records::Metadata { name: "rosbag2".into(), metadata: md })
-            .and_then(|_| w.finish().map(|_| ()))
+            .and_then(|()| w.finish().map(|_| ()))
             .map_err(|e| failed(format!("writing {}", self.dir.join(MCAP_FILE).display()))(e.to_string()))?;
         drop(w);
         std::fs::write(self.dir.join(METADATA_FILE), meta)
             .map_err(|e| failed(format!("writing {}", self.dir.join(METADATA_FILE).display()))(e.to_string()))?;
-        let bytes = std::fs::metadata(self.dir.join(MCAP_FILE)).map(|m| m.len()).unwrap_or(0);
+        let bytes = std::fs::metadata(self.dir.join(MCAP_FILE)).map_or(0, |m| m.len());
         let mut r = format!(
             "recording in {}: {} messages on {} topics, {:.1} MB",
             self.dir.display(),

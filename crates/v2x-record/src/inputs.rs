@@ -140,7 +140,7 @@ pub fn render(sc: &Scenario, inputs: &[(NodeId, SimTime, ExternalInput)], end: S
         match input {
             &ExternalInput::Pose { x_m, y_m, vx_mps, vy_mps } => l.pose = Some(PoseRec { x_m, y_m, vx_mps, vy_mps }),
             ExternalInput::Payload { data, air_bytes } => {
-                l.payload = Some(PayloadRec { hex: to_hex(data), air_bytes: *air_bytes })
+                l.payload = Some(PayloadRec { hex: to_hex(data), air_bytes: *air_bytes });
             }
         }
         out += &serde_json::to_string(&l).expect("a record line serialises");
@@ -358,7 +358,7 @@ pub fn compare(old: &Path, new: &Path) -> Vec<String> {
                         diffs.push(format!(
                             "summary.json: `{k}` is {} in the record, {} in the replay",
                             va,
-                            b.get(k).map_or("absent".into(), |v| v.to_string())
+                            b.get(k).map_or("absent".into(), std::string::ToString::to_string)
                         ));
                     }
                 }
@@ -376,7 +376,7 @@ pub fn compare(old: &Path, new: &Path) -> Vec<String> {
                 let line = a.split(|&c| c == b'\n').zip(b.split(|&c| c == b'\n')).position(|(x, y)| x != y);
                 diffs.push(format!(
                     "{f}: differs{}",
-                    line.map(|l| format!(" from line {}", l + 1)).unwrap_or_else(|| " in length".into())
+                    line.map_or_else(|| " in length".into(), |l| format!(" from line {}", l + 1))
                 ));
             }
             (Err(e), _) => diffs.push(format!("{}: {e}", old.join(f).display())),

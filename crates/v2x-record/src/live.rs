@@ -304,7 +304,7 @@ impl LiveView {
                     color: c,
                     points: (0..72)
                         .map(|i| {
-                            let a = i as f64 * std::f64::consts::TAU / 72.0;
+                            let a = f64::from(i) * std::f64::consts::TAU / 72.0;
                             p3(n.x_m + r * a.cos(), n.y_m + r * a.sin())
                         })
                         .collect(),

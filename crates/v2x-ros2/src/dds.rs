@@ -17,6 +17,33 @@
 use ros2_client::qos::{Durability, History, WhenFull};
 use ros2_client::{Context, MessageTypeName, Name, NodeName, NodeOptions, QosProfile};
 
+/// Why DDS could not be set up as asked.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum DdsError {
+    /// An environment variable has a value ROS 2 does not allow.
+    #[error("{var} = {value:?}: {allowed}")]
+    Env {
+        /// The variable.
+        var: &'static str,
+        /// Its value.
+        value: String,
+        /// What is allowed.
+        allowed: &'static str,
+    },
+    /// DDS Security was asked for and cannot be set up.
+    #[error("{0}")]
+    Security(String),
+    /// RustDDS or ros2-client refused to create a participant, node or topic.
+    #[error("{0}")]
+    Entity(String),
+}
+
+impl DdsError {
+    fn entity(e: impl std::fmt::Debug) -> DdsError {
+        DdsError::Entity(format!("{e:?}"))
+    }
+}
+
 /// Where DDS discovery may reach.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Discovery {
@@ -29,21 +56,23 @@ pub enum Discovery {
 /// Domain and discovery from the environment: `ROS_DOMAIN_ID` (0..=232, default 0),
 /// `ROS_AUTOMATIC_DISCOVERY_RANGE` (`LOCALHOST` default, `SUBNET`, `OFF` = localhost),
 /// and the older `ROS_LOCALHOST_ONLY=1`.
-pub fn from_env() -> Result<(u16, Discovery), String> {
+pub fn from_env() -> Result<(u16, Discovery), DdsError> {
     let domain = match std::env::var("ROS_DOMAIN_ID") {
         Ok(v) if !v.trim().is_empty() => match v.trim().parse::<u16>() {
             Ok(d) if d <= 232 => d,
-            _ => return Err(format!("ROS_DOMAIN_ID = {v:?}: allowed range is 0..=232")),
+            _ => return Err(DdsError::Env { var: "ROS_DOMAIN_ID", value: v, allowed: "allowed range is 0..=232" }),
         },
         _ => 0,
     };
     let discovery = match std::env::var("ROS_AUTOMATIC_DISCOVERY_RANGE").as_deref() {
         Ok("SUBNET") => Discovery::Subnet,
-        Ok("LOCALHOST") | Ok("OFF") | Ok("SYSTEM_DEFAULT") | Ok("") | Err(_) => Discovery::Localhost,
+        Ok("LOCALHOST" | "OFF" | "SYSTEM_DEFAULT" | "") | Err(_) => Discovery::Localhost,
         Ok(other) => {
-            return Err(format!(
-                "ROS_AUTOMATIC_DISCOVERY_RANGE = {other:?}: allowed values are LOCALHOST, SUBNET, OFF, SYSTEM_DEFAULT"
-            ))
+            return Err(DdsError::Env {
+                var: "ROS_AUTOMATIC_DISCOVERY_RANGE",
+                value: other.to_string(),
+                allowed: "allowed values are LOCALHOST, SUBNET, OFF, SYSTEM_DEFAULT",
+            })
         }
     };
     Ok((domain, discovery))
@@ -76,21 +105,33 @@ pub const ENCLAVE_FILES: [&str; 6] =
 /// `ROS_SECURITY_ENCLAVE_OVERRIDE`, else `/v2x_emu`). With `ROS_SECURITY_STRATEGY=Enforce`
 /// a missing keystore or enclave file is an error naming it; otherwise (Permissive) the
 /// process warns and runs without security, as rcl does.
-pub fn security_from_env(enclave: Option<&str>) -> Result<Option<Security>, String> {
+pub fn security_from_env(enclave: Option<&str>) -> Result<Option<Security>, DdsError> {
     let var = |k: &str| std::env::var(k).ok().filter(|v| !v.trim().is_empty());
     match var("ROS_SECURITY_ENABLE").as_deref() {
         None | Some("false") => return Ok(None),
         Some("true") => {}
-        Some(v) => return Err(format!("ROS_SECURITY_ENABLE = {v:?}: allowed values are true and false")),
+        Some(v) => {
+            return Err(DdsError::Env {
+                var: "ROS_SECURITY_ENABLE",
+                value: v.to_string(),
+                allowed: "allowed values are true and false",
+            })
+        }
     }
     let enforce = match var("ROS_SECURITY_STRATEGY").as_deref() {
         Some("Enforce") => true,
         None | Some("Permissive") => false,
-        Some(v) => return Err(format!("ROS_SECURITY_STRATEGY = {v:?}: allowed values are Enforce and Permissive")),
+        Some(v) => {
+            return Err(DdsError::Env {
+                var: "ROS_SECURITY_STRATEGY",
+                value: v.to_string(),
+                allowed: "allowed values are Enforce and Permissive",
+            })
+        }
     };
-    let give_up = |why: String| -> Result<Option<Security>, String> {
+    let give_up = |why: String| -> Result<Option<Security>, DdsError> {
         if enforce {
-            Err(format!("{why} (ROS_SECURITY_STRATEGY=Enforce)"))
+            Err(DdsError::Security(format!("{why} (ROS_SECURITY_STRATEGY=Enforce)")))
         } else {
             tracing::warn!("{why}: running WITHOUT DDS Security (ROS_SECURITY_STRATEGY is Permissive)");
             Ok(None)
@@ -104,7 +145,7 @@ pub fn security_from_env(enclave: Option<&str>) -> Result<Option<Security>, Stri
         .or_else(|| var("ROS_SECURITY_ENCLAVE_OVERRIDE"))
         .unwrap_or_else(|| "/v2x_emu".into());
     if !enclave.starts_with('/') || enclave.contains("..") {
-        return Err(format!("enclave {enclave:?}: an absolute enclave path such as /v2x_emu"));
+        return Err(DdsError::Security(format!("enclave {enclave:?}: an absolute enclave path such as /v2x_emu")));
     }
     let sec = Security { keystore: keystore.into(), enclave };
     for f in ENCLAVE_FILES {
@@ -114,7 +155,7 @@ pub fn security_from_env(enclave: Option<&str>) -> Result<Option<Security>, Stri
         }
     }
     if !cfg!(feature = "security") {
-        return Err("DDS Security was asked for (ROS_SECURITY_ENABLE=true), but this build of v2x-emu has no `security` feature".into());
+        return Err(DdsError::Security("DDS Security was asked for (ROS_SECURITY_ENABLE=true), but this build of v2x-emu has no `security` feature".into()));
     }
     Ok(Some(sec))
 }
@@ -160,7 +201,7 @@ pub fn security() -> Option<&'static Security> {
 
 /// The one DDS participant of this process, wrapped as a ROS 2 context: host-only by
 /// default, and secured if [`set_security`] said so.
-pub fn context(domain_id: u16, discovery: Discovery) -> Result<Context, String> {
+pub fn context(domain_id: u16, discovery: Discovery) -> Result<Context, DdsError> {
     let mut b = rustdds::DomainParticipantBuilder::new(domain_id);
     if discovery == Discovery::Localhost {
         b = b.with_only_networks([std::net::IpAddr::from([127, 0, 0, 1])]);
@@ -171,10 +212,12 @@ pub fn context(domain_id: u16, discovery: Discovery) -> Result<Context, String> 
         b = b.builtin_security(files);
     }
     let dp = b.build().map_err(|e| match security() {
-        Some(sec) => format!("{e:?} (DDS Security with enclave {} of {})", sec.enclave, sec.keystore.display()),
-        None => format!("{e:?}"),
+        Some(sec) => {
+            DdsError::Entity(format!("{e:?} (DDS Security with enclave {} of {})", sec.enclave, sec.keystore.display()))
+        }
+        None => DdsError::Entity(format!("{e:?}")),
     })?;
-    Context::from_domain_participant(dp).map_err(|e| format!("{e:?}"))
+    Context::from_domain_participant(dp).map_err(DdsError::entity)
 }
 
 /// DDS topic names (`rt/...`) that have at least one reader this participant knows of
@@ -184,10 +227,9 @@ pub fn topics_with_readers(ctx: &Context) -> std::collections::BTreeSet<String> 
 }
 
 /// A lean ROS 2 node `/v2x/<name>`: no rosout, no parameter services.
-pub fn lean_node(ctx: &Context, name: &str) -> Result<ros2_client::Node, String> {
-    let nn = NodeName::new("/v2x", name).map_err(|e| format!("{e:?}"))?;
-    ctx.new_node(nn, NodeOptions::new().enable_rosout(false).start_parameter_services(false))
-        .map_err(|e| format!("{e:?}"))
+pub fn lean_node(ctx: &Context, name: &str) -> Result<ros2_client::Node, DdsError> {
+    let nn = NodeName::new("/v2x", name).map_err(DdsError::entity)?;
+    ctx.new_node(nn, NodeOptions::new().enable_rosout(false).start_parameter_services(false)).map_err(DdsError::entity)
 }
 
 /// A `v2x_msgs` topic with an absolute name such as `/v2x/veh_3/rx`.
@@ -196,25 +238,25 @@ pub fn topic(
     full_name: &str,
     type_name: &str,
     qos: &QosProfile,
-) -> Result<rustdds::Topic, String> {
-    let (ns, base) = full_name.rsplit_once('/').ok_or_else(|| format!("bad topic name {full_name}"))?;
+) -> Result<rustdds::Topic, DdsError> {
+    let (ns, base) =
+        full_name.rsplit_once('/').ok_or_else(|| DdsError::Entity(format!("bad topic name {full_name}")))?;
     let ns = if ns.is_empty() { "/" } else { ns };
-    let name = Name::new(ns, base).map_err(|e| format!("{e:?}"))?;
-    node.create_topic(&name, MessageTypeName::new("v2x_msgs", type_name), qos).map_err(|e| format!("{e:?}"))
+    let name = Name::new(ns, base).map_err(DdsError::entity)?;
+    node.create_topic(&name, MessageTypeName::new("v2x_msgs", type_name), qos).map_err(DdsError::entity)
 }
 
 /// `/v2x/markers` with the standard `visualization_msgs/msg/MarkerArray` type (RViz).
-pub fn markers_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, String> {
-    let name = Name::new("/v2x", "markers").map_err(|e| format!("{e:?}"))?;
+pub fn markers_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, DdsError> {
+    let name = Name::new("/v2x", "markers").map_err(DdsError::entity)?;
     node.create_topic(&name, MessageTypeName::new("visualization_msgs", "MarkerArray"), &qos_user(10))
-        .map_err(|e| format!("{e:?}"))
+        .map_err(DdsError::entity)
 }
 
 /// `/clock` with the standard `rosgraph_msgs/msg/Clock` type.
-pub fn clock_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, String> {
-    let name = Name::new("/", "clock").map_err(|e| format!("{e:?}"))?;
-    node.create_topic(&name, MessageTypeName::new("rosgraph_msgs", "Clock"), &qos_user(10))
-        .map_err(|e| format!("{e:?}"))
+pub fn clock_topic(node: &ros2_client::Node) -> Result<rustdds::Topic, DdsError> {
+    let name = Name::new("/", "clock").map_err(DdsError::entity)?;
+    node.create_topic(&name, MessageTypeName::new("rosgraph_msgs", "Clock"), &qos_user(10)).map_err(DdsError::entity)
 }
 
 /// Protocol QoS: reliable, volatile, keep last `depth`; a full writer waits.

@@ -7,6 +7,7 @@
 //! number, or a payload over `external.max_payload_bytes`, is dropped, counted and
 //! logged (rate-limited), never applied.
 
+use crate::dds::DdsError;
 use futures::StreamExt;
 use ros2_client::qos::{Durability, History};
 use ros2_client::{MessageTypeName, Name, QosProfile};
@@ -121,7 +122,7 @@ pub fn pose_stamped_input(
     prev: Option<(f64, f64, f64)>,
 ) -> Option<(ExternalInput, (f64, f64, f64))> {
     let (x_m, y_m) = to_area(v, m.pose.position.x, m.pose.position.y);
-    let stamp = m.header.stamp.sec as f64 + m.header.stamp.nanosec as f64 * 1e-9;
+    let stamp = f64::from(m.header.stamp.sec) + f64::from(m.header.stamp.nanosec) * 1e-9;
     let (vx_mps, vy_mps) = match prev {
         Some((t0, x0, y0)) if stamp > t0 && stamp - t0 < 10.0 => ((x_m - x0) / (stamp - t0), (y_m - y0) / (stamp - t0)),
         _ => (0.0, 0.0),
@@ -138,20 +139,25 @@ fn checked(p: ExternalInput) -> Option<ExternalInput> {
     }
 }
 
+/// Why a payload sample on `/v2x/<id>/tx` is refused.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct PayloadRefused(pub String);
+
 /// A payload sample as an input, or why it is refused.
-pub fn payload_input(m: &msgs::Payload, max_payload_bytes: u32) -> Result<ExternalInput, String> {
+pub fn payload_input(m: &msgs::Payload, max_payload_bytes: u32) -> Result<ExternalInput, PayloadRefused> {
     let n = m.data.len();
     if n == 0 || n > max_payload_bytes as usize {
-        return Err(format!(
+        return Err(PayloadRefused(format!(
             "payload of {n} bytes: allowed range is [1, {max_payload_bytes}] (external.max_payload_bytes)"
-        ));
+        )));
     }
     let air = if m.size_on_air_bytes == 0 { n as u32 } else { m.size_on_air_bytes };
     if (air as usize) < n || air > MAX_AIR_BYTES {
-        return Err(format!(
+        return Err(PayloadRefused(format!(
             "size_on_air_bytes = {}: allowed range is 0 (the data's size) or [{n}, {MAX_AIR_BYTES}]",
             m.size_on_air_bytes
-        ));
+        )));
     }
     let data: Payload = m.data.as_slice().into();
     Ok(ExternalInput::Payload { data, air_bytes: air })
@@ -171,11 +177,12 @@ fn topic(
     pkg: &str,
     ty: &str,
     qos: &QosProfile,
-) -> Result<rustdds::Topic, String> {
-    let (ns, base) = full.rsplit_once('/').ok_or_else(|| format!("bad topic name {full}"))?;
+) -> Result<rustdds::Topic, DdsError> {
+    let (ns, base) = full.rsplit_once('/').ok_or_else(|| DdsError::Entity(format!("bad topic name {full}")))?;
     let ns = if ns.is_empty() { "/" } else { ns };
-    let name = Name::new(ns, base).map_err(|e| format!("topic {full}: {e:?}"))?;
-    node.create_topic(&name, MessageTypeName::new(pkg, ty), qos).map_err(|e| format!("topic {full}: {e:?}"))
+    let name = Name::new(ns, base).map_err(|e| DdsError::Entity(format!("topic {full}: {e:?}")))?;
+    node.create_topic(&name, MessageTypeName::new(pkg, ty), qos)
+        .map_err(|e| DdsError::Entity(format!("topic {full}: {e:?}")))
 }
 
 /// Subscribe the vehicle's pose topic and `/v2x/<id>/tx` on its own node, and spawn the
@@ -186,7 +193,7 @@ pub(super) fn start_feed(
     max_payload_bytes: u32,
     max_queued: usize,
     shutdown: tokio::sync::watch::Receiver<bool>,
-) -> Result<(SharedFeed, tokio::task::JoinHandle<()>), String> {
+) -> Result<(SharedFeed, tokio::task::JoinHandle<()>), DdsError> {
     let feed: SharedFeed = Arc::new(Mutex::new(Feed::new(v)));
     let pose_topic = v.pose_topic();
     let (pkg, ty) = match v.pose_type {
@@ -196,19 +203,23 @@ pub(super) fn start_feed(
     let pt = topic(node, &pose_topic, pkg, ty, &qos_reader(16))?;
     let tx_name = format!("/v2x/{}/tx", v.id);
     let tt = topic(node, &tx_name, msgs::Payload::PACKAGE, msgs::Payload::NAME, &qos_reader(max_queued.max(16) * 2))?;
-    let tx_sub = node.create_subscription::<msgs::Payload>(&tt, None).map_err(|e| format!("{tx_name}: {e:?}"))?;
+    let tx_sub = node
+        .create_subscription::<msgs::Payload>(&tt, None)
+        .map_err(|e| DdsError::Entity(format!("{tx_name}: {e:?}")))?;
     let task = match v.pose_type {
         PoseType::Odometry => {
-            let sub =
-                node.create_subscription::<msgs::Odometry>(&pt, None).map_err(|e| format!("{pose_topic}: {e:?}"))?;
+            let sub = node
+                .create_subscription::<msgs::Odometry>(&pt, None)
+                .map_err(|e| DdsError::Entity(format!("{pose_topic}: {e:?}")))?;
             let v = v.clone();
             tokio::spawn(feed_task(feed.clone(), sub, tx_sub, max_payload_bytes, max_queued, shutdown, move |_, m| {
                 odometry_input(&v, &m).map(|p| (p, None))
             }))
         }
         PoseType::PoseStamped => {
-            let sub =
-                node.create_subscription::<msgs::PoseStamped>(&pt, None).map_err(|e| format!("{pose_topic}: {e:?}"))?;
+            let sub = node
+                .create_subscription::<msgs::PoseStamped>(&pt, None)
+                .map_err(|e| DdsError::Entity(format!("{pose_topic}: {e:?}")))?;
             let v = v.clone();
             tokio::spawn(feed_task(
                 feed.clone(),
@@ -250,21 +261,18 @@ async fn feed_task<M>(
                 let Ok(mut f) = feed.lock() else { break };
                 f.stats.poses_read += 1;
                 match item {
-                    Ok((m, _)) => match convert(f.prev, m) {
-                        Some((p, prev)) => {
-                            if prev.is_some() {
-                                f.prev = prev;
-                            }
-                            if f.fresh.replace(p).is_some() {
-                                f.stats.poses_superseded += 1;
-                            }
-                            f.posed = true;
+                    Ok((m, _)) => if let Some((p, prev)) = convert(f.prev, m) {
+                        if prev.is_some() {
+                            f.prev = prev;
                         }
-                        None => {
-                            f.stats.poses_malformed += 1;
-                            let topic = f.stats.pose_topic.clone();
-                            f.warn(format_args!("pose on {topic} dropped: a non-finite number, or beyond ±{MAX_ABS} m (m/s) in the area frame"));
+                        if f.fresh.replace(p).is_some() {
+                            f.stats.poses_superseded += 1;
                         }
+                        f.posed = true;
+                    } else {
+                        f.stats.poses_malformed += 1;
+                        let topic = f.stats.pose_topic.clone();
+                        f.warn(format_args!("pose on {topic} dropped: a non-finite number, or beyond ±{MAX_ABS} m (m/s) in the area frame"));
                     },
                     Err(e) => {
                         f.stats.undecodable += 1;
@@ -276,7 +284,10 @@ async fn feed_task<M>(
                 let Some(item) = item else { break };
                 let Ok(mut f) = feed.lock() else { break };
                 f.stats.payloads_read += 1;
-                match item.map_err(|e| format!("undecodable: {e:?}")).and_then(|(m, _)| payload_input(&m, max_payload_bytes)) {
+                match item
+                    .map_err(|e| PayloadRefused(format!("undecodable: {e:?}")))
+                    .and_then(|(m, _)| payload_input(&m, max_payload_bytes))
+                {
                     Ok(p) if f.payloads.len() < max_queued => f.payloads.push_back(p),
                     Ok(_) => {
                         f.stats.payloads_overflow += 1;
@@ -364,8 +375,8 @@ mod tests {
         assert!(odometry_input(&v, &m).is_none());
         let p = |data: Vec<u8>, size_on_air_bytes| msgs::Payload { data, size_on_air_bytes };
         assert!(payload_input(&p(vec![], 0), 100).is_err());
-        assert!(payload_input(&p(vec![0; 101], 0), 100).unwrap_err().contains("max_payload_bytes"));
-        assert!(payload_input(&p(vec![0; 10], 5), 100).unwrap_err().contains("size_on_air_bytes"));
+        assert!(payload_input(&p(vec![0; 101], 0), 100).unwrap_err().0.contains("max_payload_bytes"));
+        assert!(payload_input(&p(vec![0; 10], 5), 100).unwrap_err().0.contains("size_on_air_bytes"));
         assert_eq!(
             payload_input(&p(vec![7; 10], 0), 100).unwrap(),
             ExternalInput::Payload { data: vec![7; 10].into(), air_bytes: 10 }

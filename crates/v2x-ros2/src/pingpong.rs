@@ -112,7 +112,7 @@ pub fn round_trip_us(
                 }
                 k += 1;
             }
-            best = best.min(t0.elapsed().as_secs_f64() * 1e6 / rounds.max(1) as f64);
+            best = best.min(t0.elapsed().as_secs_f64() * 1e6 / f64::from(rounds.max(1)));
         }
         let _ = ping_pub.async_publish(msgs::Heartbeat { finished: true, ..ping(0) }).await;
         let _ = tokio::time::timeout(Duration::from_secs(2), answering).await;

@@ -67,7 +67,7 @@ pub fn participant(gid: Gid) -> [u8; 12] {
 /// has to tell concurrent runs on one domain apart; it never reaches the results).
 pub fn new_run_id() -> String {
     let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_nanos() as u64);
-    format!("{:016x}", v2x_core::rng::mix64(nanos ^ ((std::process::id() as u64) << 40)))
+    format!("{:016x}", v2x_core::rng::mix64(nanos ^ (u64::from(std::process::id()) << 40)))
 }
 
 /// Whether a run id is acceptable on the command line: 1 to 64 letters, digits, `-`, `_`.
@@ -166,7 +166,7 @@ pub fn answer(
             Uplink::CancelTx { req_id } => a.cancel_tx.push(req_id),
             Uplink::Tx(r) => a.tx.push(msgs::TxRequest::from_proto(&r)),
             Uplink::Generated { msg_id, gen_time } => {
-                a.generated.push(msgs::Generated { msg_id, gen_time: gen_time.into() })
+                a.generated.push(msgs::Generated { msg_id, gen_time: gen_time.into() });
             }
             Uplink::State(s) => {
                 let seg = match (*kin, before) {
@@ -341,9 +341,14 @@ pub enum IdPart {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct IdSpec(pub Vec<IdPart>);
 
+/// An `--ids` spec that does not parse, or names nodes the scenario does not have.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct IdSpecError(pub String);
+
 impl std::str::FromStr for IdSpec {
-    type Err = String;
-    fn from_str(s: &str) -> Result<IdSpec, String> {
+    type Err = IdSpecError;
+    fn from_str(s: &str) -> Result<IdSpec, IdSpecError> {
         let mut parts = Vec::new();
         for p in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
             if p == "all" {
@@ -351,9 +356,9 @@ impl std::str::FromStr for IdSpec {
                 continue;
             }
             let err = || {
-                format!(
+                IdSpecError(format!(
                     "--ids: `{p}` is not a node or range (expected veh_<i>, veh_<i>-<j>, rsu_<k>, rsu_<k>-<l>, an external vehicle's id, or all)"
-                )
+                ))
             };
             let numbered = p.split_once('_').is_some_and(|(k, r)| {
                 (k == "veh" || k == "rsu") && r.chars().next().is_some_and(|c| c.is_ascii_digit())
@@ -363,15 +368,14 @@ impl std::str::FromStr for IdSpec {
                 continue;
             }
             let (kind, range) = p.split_once('_').ok_or_else(err)?;
-            let (a, b) = match range.split_once('-') {
-                Some((a, b)) => (a.parse::<u32>().map_err(|_| err())?, b.parse::<u32>().map_err(|_| err())?),
-                None => {
-                    let a = range.parse::<u32>().map_err(|_| err())?;
-                    (a, a)
-                }
+            let (a, b) = if let Some((a, b)) = range.split_once('-') {
+                (a.parse::<u32>().map_err(|_| err())?, b.parse::<u32>().map_err(|_| err())?)
+            } else {
+                let a = range.parse::<u32>().map_err(|_| err())?;
+                (a, a)
             };
             if b < a {
-                return Err(format!("--ids: `{p}`: the range is empty ({b} < {a})"));
+                return Err(IdSpecError(format!("--ids: `{p}`: the range is empty ({b} < {a})")));
             }
             parts.push(match kind {
                 "veh" => IdPart::Vehicles(a, b),
@@ -380,7 +384,7 @@ impl std::str::FromStr for IdSpec {
             });
         }
         if parts.is_empty() {
-            return Err("--ids: no node given (e.g. --ids veh_0-39,rsu_0-1)".into());
+            return Err(IdSpecError("--ids: no node given (e.g. --ids veh_0-39,rsu_0-1)".into()));
         }
         Ok(IdSpec(parts))
     }
@@ -389,7 +393,7 @@ impl std::str::FromStr for IdSpec {
 impl IdSpec {
     /// The node ids in the scenario, sorted and without repeats, or an error naming the
     /// nodes the scenario does not have.
-    pub fn resolve(&self, sc: &Scenario) -> Result<Vec<NodeId>, String> {
+    pub fn resolve(&self, sc: &Scenario) -> Result<Vec<NodeId>, IdSpecError> {
         let (v, r, e) = (sc.vehicles, sc.rsus, sc.emulated);
         let mut ids = Vec::new();
         let mut outside = Vec::new();
@@ -403,25 +407,25 @@ impl IdSpec {
                 IdPart::Vehicles(a, b) => {
                     for i in a..=b {
                         if i < e {
-                            ids.push(i)
+                            ids.push(i);
                         } else {
-                            outside.push(format!("veh_{i}"))
+                            outside.push(format!("veh_{i}"));
                         }
                     }
                 }
                 IdPart::Rsus(a, b) => {
                     for k in a..=b {
                         if k < r {
-                            ids.push(v + k)
+                            ids.push(v + k);
                         } else {
-                            outside.push(format!("rsu_{k}"))
+                            outside.push(format!("rsu_{k}"));
                         }
                     }
                 }
             }
         }
         if !outside.is_empty() {
-            return Err(format!(
+            return Err(IdSpecError(format!(
                 "--ids: {} not in the scenario ({e} {}vehicles veh_0..veh_{}, {r} RSUs{})",
                 compress_names(&outside),
                 if v > e { "emulated " } else { "" },
@@ -430,7 +434,7 @@ impl IdSpec {
                     0 => String::new(),
                     _ => format!(", external vehicles {}", name_list(sc, e..v)),
                 }
-            ));
+            )));
         }
         ids.sort_unstable();
         ids.dedup();
@@ -458,18 +462,17 @@ pub fn compress_names(names: &[String]) -> String {
         }
     };
     for n in names {
-        match n.split_once('_').and_then(|(k, i)| i.parse::<u32>().ok().map(|i| (k.to_string(), i))) {
-            Some((k, i)) => match &mut run {
+        if let Some((k, i)) = n.split_once('_').and_then(|(k, i)| i.parse::<u32>().ok().map(|i| (k.to_string(), i))) {
+            match &mut run {
                 Some((rk, _, b)) if *rk == k && *b + 1 == i => *b = i,
                 _ => {
                     flush(&mut run, &mut out);
                     run = Some((k, i, i));
                 }
-            },
-            None => {
-                flush(&mut run, &mut out);
-                out.push(n.clone());
             }
+        } else {
+            flush(&mut run, &mut out);
+            out.push(n.clone());
         }
     }
     flush(&mut run, &mut out);

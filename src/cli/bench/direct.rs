@@ -68,7 +68,7 @@ fn cases(a: &BenchArgs, m: &mut Measured) -> Result<()> {
         let round_trips =
             if best < LOOKAHEAD_RUN_MAX_S { lookahead_round_trips(&sc).to_string() } else { "-".to_string() };
         let rounds = (st.answer_instants, st.bound_groups, round_trips);
-        let links = frames as f64 * (sc.nodes() as f64 - 1.0);
+        let links = frames as f64 * (f64::from(sc.nodes()) - 1.0);
         let floor = link_floor_s(&sc, links);
         println!(
             "{:>8} {:>8} {:>6} {:>9.3} {:>9.2} {:>8} {:>10.3e} {:>8.3} {:>8.2} {:>7.0} {:>9} {:>9} {:>9}",

@@ -125,7 +125,7 @@ fn link_floor_s(sc: &Scenario, links: f64) -> f64 {
             let (dx, dy) = (xs[j] - xi, ys[j] - yi);
             let d = (dx * dx + dy * dy).sqrt();
             let (los, g) = prop.draw_gain(d, false, &mut v2x_core::rng::LinkRng::new(fk, j as u32));
-            acc += g + los as u8 as f64;
+            acc += g + f64::from(u8::from(los));
         }
     }
     let sample = (frames * (n - 1)) as f64;
@@ -137,7 +137,7 @@ fn link_floor_s(sc: &Scenario, links: f64) -> f64 {
 fn peak_rss_mb() -> f64 {
     let mut u: libc::rusage = unsafe { std::mem::zeroed() };
     // SAFETY: getrusage writes the struct passed.
-    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) } != 0 {
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &raw mut u) } != 0 {
         return f64::NAN;
     }
     u.ru_maxrss as f64 / 1024.0

@@ -14,7 +14,7 @@ use v2x_ros2::{self as ros2, Pace, Ros2Options};
 
 /// Every ros2 table.
 pub(super) fn run(a: &BenchArgs, m: &mut Measured) -> Result<()> {
-    let (domain_id, discovery) = v2x_ros2::dds::from_env().map_err(anyhow::Error::msg)?;
+    let (domain_id, discovery) = v2x_ros2::dds::from_env()?;
     // The floor under every case: a bare DDS round trip, laid out and pinned as a
     // run, on a participant holding as many endpoints as the case's run.
     let pin = ros2::current_cpu();
@@ -99,10 +99,11 @@ fn one_process_case(
         let t0 = Instant::now();
         // Start-up: from the call to the first step (the first progress report).
         let first = std::sync::Mutex::new(None::<f64>);
-        let out = ros2::run(sc.clone(), opts, Default::default(), Arc::new(AtomicBool::new(false)), |_| {
-            let mut f = first.lock().expect("not poisoned");
-            f.get_or_insert_with(|| t0.elapsed().as_secs_f64());
-        });
+        let out =
+            ros2::run(sc.clone(), opts, v2x_core::stream::Sinks::default(), Arc::new(AtomicBool::new(false)), |_| {
+                let mut f = first.lock().expect("not poisoned");
+                f.get_or_insert_with(|| t0.elapsed().as_secs_f64());
+            });
         let (res, ts) = match out {
             Ok(x) => x,
             Err(f) if v > 80 => {

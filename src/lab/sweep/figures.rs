@@ -63,8 +63,8 @@ impl<'a> Figures<'a> {
         vehicles.sort_unstable();
         let mut radii = sw.radii_m.clone();
         radii.sort_by(f64::total_cmp);
-        let vmin = *vehicles.first().unwrap_or(&0) as f64;
-        let vmax = *vehicles.last().unwrap_or(&1) as f64;
+        let vmin = f64::from(*vehicles.first().unwrap_or(&0));
+        let vmax = f64::from(*vehicles.last().unwrap_or(&1));
         let main_variant =
             if sw.variants.iter().any(|v| v == "adaptive") { "adaptive" } else { sw.variants[0].as_str() };
         Figures {
@@ -82,7 +82,8 @@ impl<'a> Figures<'a> {
     /// The mean of a summary figure over the seeds of a point, and its CI half-width.
     fn metric(&self, r: f64, v: u32, variant: &str, path: &str) -> Option<(f64, f64)> {
         let rs = self.groups.get(&(r.to_bits(), v, variant.to_string()))?;
-        let xs: Vec<f64> = rs.iter().filter_map(|x| x.summary.pointer(path).and_then(|v| v.as_f64())).collect();
+        let xs: Vec<f64> =
+            rs.iter().filter_map(|x| x.summary.pointer(path).and_then(serde_json::Value::as_f64)).collect();
         (!xs.is_empty()).then(|| mean_ci95(&xs))
     }
 
@@ -122,7 +123,9 @@ impl<'a> Figures<'a> {
             let series = self.per_variant(&|variant| {
                 self.vehicles
                     .iter()
-                    .filter_map(|&v| self.metric(r, v, variant, "/blr").map(|(m, h)| (v as f64, m * 100.0, h * 100.0)))
+                    .filter_map(|&v| {
+                        self.metric(r, v, variant, "/blr").map(|(m, h)| (f64::from(v), m * 100.0, h * 100.0))
+                    })
                     .collect()
             });
             let name = format!("blr_vs_vehicles_{r}m");
@@ -285,7 +288,7 @@ impl<'a> Figures<'a> {
                             let xs: Vec<f64> = rs.iter().filter_map(|x| share(x)).collect();
                             (!xs.is_empty()).then(|| {
                                 let (m, h) = mean_ci95(&xs);
-                                (v as f64, m, h)
+                                (f64::from(v), m, h)
                             })
                         })
                         .collect();
@@ -298,7 +301,7 @@ impl<'a> Figures<'a> {
                     .vehicles
                     .iter()
                     .filter_map(|&v| {
-                        self.metric(r, v, self.main_variant, "/blr").map(|(m, h)| (v as f64, m * 100.0, h * 100.0))
+                        self.metric(r, v, self.main_variant, "/blr").map(|(m, h)| (f64::from(v), m * 100.0, h * 100.0))
                     })
                     .collect(),
                 color: palette(7),
@@ -331,7 +334,7 @@ impl<'a> Figures<'a> {
                             .vehicles
                             .iter()
                             .filter_map(|&v| {
-                                self.metric(r, v, variant, path).map(|(m, h)| (v as f64, m * scale, h * scale))
+                                self.metric(r, v, variant, path).map(|(m, h)| (f64::from(v), m * scale, h * scale))
                             })
                             .collect(),
                         color: palette(i + 4 * j),
@@ -372,7 +375,7 @@ impl<'a> Figures<'a> {
                                 .vehicles
                                 .iter()
                                 .filter_map(|&v| {
-                                    self.metric(r, v, variant, path).map(|(m, h)| (v as f64, m * scale, h * scale))
+                                    self.metric(r, v, variant, path).map(|(m, h)| (f64::from(v), m * scale, h * scale))
                                 })
                                 .collect(),
                             color: palette(i),

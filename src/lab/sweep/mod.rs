@@ -77,7 +77,7 @@ impl Default for SweepConfig {
             duration_s: 60.0,
             radii_m: vec![250.0, 500.0, 1000.0],
             vehicles: vec![20, 30, 40, 50, 60, 70, 80],
-            variants: VARIANTS.iter().map(|s| s.to_string()).collect(),
+            variants: VARIANTS.iter().map(std::string::ToString::to_string).collect(),
             base: None,
             base_preset: None,
         }
@@ -154,7 +154,7 @@ impl SweepConfig {
                 for variant in &self.variants {
                     for k in 0..self.seeds {
                         // 63 bits: a TOML integer holds it, so the point's file can be rerun.
-                        let seed = mix64(mix64(mix64(self.seed ^ r.to_bits()) ^ v as u64) ^ k as u64) >> 1;
+                        let seed = mix64(mix64(mix64(self.seed ^ r.to_bits()) ^ u64::from(v)) ^ u64::from(k)) >> 1;
                         out.push(Point { radius_m: r, vehicles: v, variant: variant.clone(), seed_index: k, seed });
                     }
                 }
@@ -378,7 +378,7 @@ pub fn run_sweep(
         .iter()
         .filter_map(|p| Scenario::new(&p.config(base, sw.duration_s)).ok())
         .map(|sc| v2x_core::budget::estimate(&sc, v2x_core::budget::Hosting::Direct))
-        .max_by_key(|e| e.total());
+        .max_by_key(v2x_core::budget::MemoryEstimate::total);
     if let Some(e) = largest {
         let parallel = v2x_core::budget::MemoryEstimate {
             parts: vec![(
@@ -411,7 +411,7 @@ pub fn run_sweep(
             Ok(r) if r.point == *p && r.scenario_digest == want => results[i] = Some(r),
             Ok(_) => {
                 stale += 1;
-                todo.push(i)
+                todo.push(i);
             }
             Err(e) => {
                 tracing::warn!("sweep point {}: {} is unreadable ({e}): recomputing it", p.key(), json.display());
@@ -456,7 +456,7 @@ pub fn run_sweep(
     for (i, r) in computed {
         results[i] = Some(r.with_context(|| format!("sweep point {}", points[i].key()))?);
     }
-    let interrupted = results.iter().any(|r| r.is_none());
+    let interrupted = results.iter().any(std::option::Option::is_none);
     let report = SweepReport { total: points.len(), computed: n_computed, reused, stale, edited, interrupted };
     Ok((report, results.into_iter().flatten().collect()))
 }
@@ -550,7 +550,8 @@ pub fn aggregate(results: &[PointResult]) -> Vec<AggRow> {
     let mut rows = Vec::new();
     for ((r, v, variant), rs) in group(results) {
         for (name, path) in METRICS {
-            let xs: Vec<f64> = rs.iter().filter_map(|x| x.summary.pointer(path).and_then(|v| v.as_f64())).collect();
+            let xs: Vec<f64> =
+                rs.iter().filter_map(|x| x.summary.pointer(path).and_then(serde_json::Value::as_f64)).collect();
             let (mean, ci95) = mean_ci95(&xs);
             rows.push(AggRow {
                 radius_m: f64::from_bits(r),
@@ -600,7 +601,7 @@ pub fn run_rows(results: &[PointResult]) -> Vec<RunRow> {
     results
         .iter()
         .map(|r| {
-            let f = |p: &str| r.summary.pointer(p).and_then(|v| v.as_f64()).unwrap_or(f64::NAN);
+            let f = |p: &str| r.summary.pointer(p).and_then(serde_json::Value::as_f64).unwrap_or(f64::NAN);
             RunRow {
                 radius_m: r.point.radius_m,
                 vehicles: r.point.vehicles,
@@ -613,7 +614,11 @@ pub fn run_rows(results: &[PointResult]) -> Vec<RunRow> {
                 delay_p85_s: f("/delay_s/p85"),
                 cbr_mean: f("/cbr_mean"),
                 mean_beacon_rate_hz: f("/mean_beacon_rate_hz"),
-                frames_transmitted: r.summary.pointer("/frames/transmitted").and_then(|v| v.as_u64()).unwrap_or(0),
+                frames_transmitted: r
+                    .summary
+                    .pointer("/frames/transmitted")
+                    .and_then(serde_json::Value::as_u64)
+                    .unwrap_or(0),
             }
         })
         .collect()

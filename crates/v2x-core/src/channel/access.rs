@@ -28,7 +28,7 @@ impl ChannelEngine {
             (b, if immediate && fresh { 0 } else { p.remaining })
         };
         p.remaining = remaining;
-        let fire = SimTime(start.0 + remaining as u64 * slot);
+        let fire = SimTime(start.0 + u64::from(remaining) * slot);
         p.count_start = Some(start);
         p.fire_at = Some(fire);
         self.fires.set(node, fire);
@@ -44,7 +44,7 @@ impl ChannelEngine {
         }
         if let (Some(start), Some(_)) = (p.count_start, p.fire_at) {
             if now > start {
-                let passed = ((now.0 - start.0) / slot).min(p.remaining as u64) as u32;
+                let passed = ((now.0 - start.0) / slot).min(u64::from(p.remaining)) as u32;
                 p.remaining -= passed;
             }
             p.count_start = None;
@@ -69,9 +69,9 @@ impl ChannelEngine {
         for j in 0..n {
             // Without short-circuits: no branch but the rare push.
             let energy = total[j];
-            let cbr = on_air[j] | (energy >= cbr_mw);
-            let busy = on_air[j] | (energy >= busy_mw) | (locks_busy & locks[j].is_some());
-            if (cbr != cbr_busy[j]) | (busy != sensed[j]) {
+            let cbr = on_air[j] || (energy >= cbr_mw);
+            let busy = on_air[j] || (energy >= busy_mw) | (locks_busy & locks[j].is_some());
+            if (cbr != cbr_busy[j]) || (busy != sensed[j]) {
                 changed.push(j as u32);
             }
         }

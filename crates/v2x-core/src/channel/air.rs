@@ -77,22 +77,7 @@ impl ChannelEngine {
         let fk = frame_key(self.link_key, i, tx_seq);
         let prop = &self.sc.propagation;
         let same_street = prop.model() == crate::config::LosModel::SameStreet;
-        if !self.link_mem.is_empty() {
-            // Correlated channel: each link updates its pair's memory (serial).
-            let odo_i = self.odo[iu].at(t);
-            for j in 0..n {
-                if j == iu {
-                    continue;
-                }
-                let d = links.distance_m[j];
-                let same = same_street && self.sc.grid.same_street((xi, yi), (self.xs[j], self.ys[j]));
-                let mut rng = LinkRng::new(fk, j as u32);
-                let mem = &mut self.link_mem[pair_index(iu, j)];
-                let (los, gain) = prop.draw_gain_correlated(mem, odo_i + self.odo[j].at(t), d, same, &mut rng);
-                links.los[j] = los;
-                links.mw[j] = tx_mw * gain;
-            }
-        } else {
+        if self.link_mem.is_empty() {
             let grid = &self.sc.grid;
             let (xs, ys) = (&self.xs, &self.ys);
             let chunk = |j0: usize, mw: &mut [f64], los: &mut [bool], dist: &[f64]| {
@@ -119,6 +104,21 @@ impl ChannelEngine {
                     pool.for_each(&mut pieces, &|p: &mut LinkPiece<'_>| chunk(p.first, p.mw, p.los, p.distance_m));
                 }
                 None => chunk(0, &mut links.mw, &mut links.los, &links.distance_m),
+            }
+        } else {
+            // Correlated channel: each link updates its pair's memory (serial).
+            let odo_i = self.odo[iu].at(t);
+            for j in 0..n {
+                if j == iu {
+                    continue;
+                }
+                let d = links.distance_m[j];
+                let same = same_street && self.sc.grid.same_street((xi, yi), (self.xs[j], self.ys[j]));
+                let mut rng = LinkRng::new(fk, j as u32);
+                let mem = &mut self.link_mem[pair_index(iu, j)];
+                let (los, gain) = prop.draw_gain_correlated(mem, odo_i + self.odo[j].at(t), d, same, &mut rng);
+                links.los[j] = los;
+                links.mw[j] = tx_mw * gain;
             }
         }
         links.mw[iu] = 0.0;
@@ -184,7 +184,7 @@ impl ChannelEngine {
         if first_new + 1 == self.air.len() {
             let (starting, locks, mw) = (&self.starting[..n], &self.locks[..n], &self.air[first_new].links.mw[..n]);
             for j in 0..n {
-                if starting[j] | locks[j].is_some() | (mw[j] >= min_rx) {
+                if starting[j] | locks[j].is_some() || (mw[j] >= min_rx) {
                     work.push(j as u32);
                 }
             }
@@ -311,7 +311,7 @@ impl ChannelEngine {
             if let Some((g, r)) = sps {
                 // Decided when the subframe began. What the radio sensed goes to every
                 // vehicle that could measure it (at most 10 dB under its band's noise).
-                if j < vehicles && sinr[j] >= 0.0 && mw[j] >= 0.1 * g.subchannels as f64 * r.sub_noise_mw {
+                if j < vehicles && sinr[j] >= 0.0 && mw[j] >= 0.1 * f64::from(g.subchannels) * r.sub_noise_mw {
                     self.out.push((
                         j as NodeId,
                         Downlink::Sensed(SensedTx {

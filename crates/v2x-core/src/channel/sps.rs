@@ -17,7 +17,7 @@ pub(super) struct SpsRadio {
 impl SpsRadio {
     pub(super) fn new(sc: &Scenario) -> Option<SpsRadio> {
         sc.sps.as_ref().map(|c| {
-            let bw_hz = c.rbs_per_subchannel as f64 * 180e3;
+            let bw_hz = f64::from(c.rbs_per_subchannel) * 180e3;
             let noise_dbm = sc.noise_density_dbm_hz + sc.noise_figure_db + 10.0 * bw_hz.log10();
             SpsRadio {
                 subchannels: c.subchannels as u16,
@@ -74,16 +74,21 @@ impl ChannelEngine {
                     continue;
                 }
                 let ga = grants[a];
-                let la = ga.subchannels.max(1) as f64;
+                let la = f64::from(ga.subchannels.max(1));
                 let noise = la * r.sub_noise_mw;
                 let (mut i_band, mut i_sci) = (0.0, 0.0);
                 for (b, gb) in grants.iter().enumerate() {
                     if b != a {
-                        let per = p[b] / gb.subchannels.max(1) as f64;
+                        let per = p[b] / f64::from(gb.subchannels.max(1));
                         i_band += per
-                            * crate::mac::sps::overlap(ga.subchannel, ga.subchannels, gb.subchannel, gb.subchannels)
-                                as f64;
-                        i_sci += per * crate::mac::sps::overlap(ga.subchannel, 1, gb.subchannel, gb.subchannels) as f64;
+                            * f64::from(crate::mac::sps::overlap(
+                                ga.subchannel,
+                                ga.subchannels,
+                                gb.subchannel,
+                                gb.subchannels,
+                            ));
+                        i_sci +=
+                            per * f64::from(crate::mac::sps::overlap(ga.subchannel, 1, gb.subchannel, gb.subchannels));
                     }
                 }
                 let sinr = p[a] / (noise + i_band);

@@ -141,14 +141,16 @@ impl ChannelEngine {
                         if crate::mac::sps::subframe_start(g.subframe) <= self.now {
                             return bad("sps.subframe", g.subframe.to_string(), "a subframe after the current instant");
                         }
-                        if g.subchannels == 0 || g.subchannel as u32 + g.subchannels as u32 > r.subchannels as u32 {
+                        if g.subchannels == 0
+                            || u32::from(g.subchannel) + u32::from(g.subchannels) > u32::from(r.subchannels)
+                        {
                             return bad(
                                 "sps.subchannel",
                                 format!("{}+{}", g.subchannel, g.subchannels),
                                 "adjacent subchannels inside mac.sps.subchannels",
                             );
                         }
-                        if crate::config::SpsConfig::rri_ms(1000.0 / g.rri_ms.max(1) as f64).is_none() {
+                        if crate::config::SpsConfig::rri_ms(1000.0 / f64::from(g.rri_ms.max(1))).is_none() {
                             return bad("sps.rri_ms", g.rri_ms.to_string(), "20, 50 or k·100 ms (k = 1..10)");
                         }
                     }

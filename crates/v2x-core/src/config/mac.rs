@@ -61,10 +61,10 @@ impl SpsConfig {
     /// Subchannels a transmission of `bytes` needs: its bits and a 24-bit CRC on the
     /// data RBs of `L` adjacent subchannels (the SCI takes `sci_rbs` of the first).
     pub fn subchannels_for(&self, bytes: u32) -> u32 {
-        let bits = bytes as u64 * 8 + 24;
-        let per = self.bits_per_rb.max(1) as u64;
-        let rbs = bits.div_ceil(per) + self.sci_rbs as u64;
-        rbs.div_ceil(self.rbs_per_subchannel.max(1) as u64).max(1) as u32
+        let bits = u64::from(bytes) * 8 + 24;
+        let per = u64::from(self.bits_per_rb.max(1));
+        let rbs = bits.div_ceil(per) + u64::from(self.sci_rbs);
+        rbs.div_ceil(u64::from(self.rbs_per_subchannel.max(1))).max(1) as u32
     }
 
     /// The resource reservation interval of a beacon rate, if the rate has one: 20 ms,

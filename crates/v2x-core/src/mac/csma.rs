@@ -6,14 +6,14 @@ use crate::time::{SimDuration, SimTime};
 
 /// CW_min' = min(CW_max, CW_min_base + floor(N_est / k_N1) · k_N2) [slots].
 pub fn adaptive_cw(n_est: u32, cw_min_base: u32, k_n1: f64, k_n2: u32, cw_max: u32) -> u32 {
-    let steps = (n_est as f64 / k_n1 + 1e-9).floor() as u64;
-    let cw = cw_min_base as u64 + steps * k_n2 as u64;
-    cw.min(cw_max as u64) as u32
+    let steps = (f64::from(n_est) / k_n1 + 1e-9).floor() as u64;
+    let cw = u64::from(cw_min_base) + steps * u64::from(k_n2);
+    cw.min(u64::from(cw_max)) as u32
 }
 
 /// The CW of the next retransmission: doubled as in 802.11, 2·(CW+1) − 1, capped [slots].
 pub fn doubled_cw(cw: u32, cw_max: u32) -> u32 {
-    (2 * (cw as u64 + 1) - 1).min(cw_max as u64) as u32
+    (2 * (u64::from(cw) + 1) - 1).min(u64::from(cw_max)) as u32
 }
 
 /// The parameters of the CW rule.
@@ -64,7 +64,12 @@ pub struct DensityEstimator {
 impl DensityEstimator {
     /// An estimator for senders with ids below `nodes`.
     pub fn new(window: SimDuration, nodes: usize) -> DensityEstimator {
-        DensityEstimator { window, nodes: nodes.min(u32::MAX as usize) as u32, heard: Default::default(), prune_at: 16 }
+        DensityEstimator {
+            window,
+            nodes: nodes.min(u32::MAX as usize) as u32,
+            heard: std::collections::HashMap::default(),
+            prune_at: 16,
+        }
     }
     /// A frame from `sender` was decoded at `t`.
     pub fn observe(&mut self, sender: u32, t: SimTime) {

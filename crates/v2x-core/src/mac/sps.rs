@@ -29,7 +29,7 @@ pub fn subframe_start(k: u64) -> SimTime {
 /// Resource-element count of `subchannels` subchannels (12 subcarriers per RB), to turn a
 /// received power into PSSCH-RSRP (power per resource element).
 fn resource_elements(c: &SpsConfig, subchannels: u16) -> f64 {
-    (12 * c.rbs_per_subchannel * subchannels as u32).max(1) as f64
+    f64::from((12 * c.rbs_per_subchannel * u32::from(subchannels)).max(1))
 }
 
 /// Whether subchannel ranges `[a, a + la)` and `[b, b + lb)` overlap.
@@ -115,7 +115,7 @@ impl SpsMac {
         let w = c.sensing_window_ms as usize;
         SpsMac {
             len: c.subchannels_for(beacon_bytes) as u16,
-            rri: SpsConfig::rri_ms(rate_hz).unwrap_or(100) as u64,
+            rri: u64::from(SpsConfig::rri_ms(rate_hz).unwrap_or(100)),
             c: c.clone(),
             resv: None,
             heard: Vec::new(),
@@ -141,7 +141,7 @@ impl SpsMac {
 
     /// A new beacon rate: a new reservation interval, so the next packet reselects.
     pub fn set_rate(&mut self, rate_hz: f64) {
-        let rri = SpsConfig::rri_ms(rate_hz).unwrap_or(100) as u64;
+        let rri = u64::from(SpsConfig::rri_ms(rate_hz).unwrap_or(100));
         if rri != self.rri {
             self.rri = rri;
             self.resv = None;
@@ -150,7 +150,7 @@ impl SpsMac {
 
     /// What the radio sensed of another UE's transmission.
     pub fn observe(&mut self, s: &SensedTx) {
-        let w = self.c.sensing_window_ms as u64;
+        let w = u64::from(self.c.sensing_window_ms);
         let n = self.c.subchannels as usize;
         let sf = s.grant.subframe;
         let row = (sf % w) as usize;
@@ -159,13 +159,13 @@ impl SpsMac {
             self.rssi[row * n..(row + 1) * n].iter_mut().for_each(|x| *x = 0.0);
         }
         let g = s.grant;
-        let per = crate::phy::dbm_to_mw(s.rx_power_dbm) / g.subchannels.max(1) as f64;
+        let per = crate::phy::dbm_to_mw(s.rx_power_dbm) / f64::from(g.subchannels.max(1));
         let end = (g.subchannel as usize + g.subchannels as usize).min(n);
         for x in (g.subchannel as usize)..end {
             self.rssi[row * n + x] += per;
         }
         if s.sci_decoded && g.rri_ms > 0 {
-            let p = g.rri_ms as u64;
+            let p = u64::from(g.rri_ms);
             let re_db = match self.re_db.get(g.subchannels as usize) {
                 Some(&db) => db,
                 None => 10.0 * resource_elements(&self.c, g.subchannels).log10(),
@@ -195,7 +195,7 @@ impl SpsMac {
     }
 
     fn prune(&mut self, n: u64) {
-        let w = self.c.sensing_window_ms as u64;
+        let w = u64::from(self.c.sensing_window_ms);
         let from = n.saturating_sub(w);
         while self.own.front().is_some_and(|&z| z < from) {
             self.own.pop_front();
@@ -214,7 +214,7 @@ impl SpsMac {
     /// keep-or-reselect draw if the counter expired, or a new selection.
     pub fn grant(&mut self, now: SimTime, rng: &mut impl Rng) -> SpsGrant {
         let n = subframe_at_or_after(now);
-        let earliest = n + self.c.t1_ms as u64;
+        let earliest = n + u64::from(self.c.t1_ms);
         if let Some(r) = self.resv.as_mut() {
             while r.next < earliest {
                 r.next += r.rri;
@@ -232,14 +232,13 @@ impl SpsMac {
                 self.resv = None;
             }
         }
-        let r = match self.resv {
-            Some(r) => r,
-            None => {
-                self.reselections += 1;
-                let r = self.select(n, rng);
-                self.resv = Some(r);
-                r
-            }
+        let r = if let Some(r) = self.resv {
+            r
+        } else {
+            self.reselections += 1;
+            let r = self.select(n, rng);
+            self.resv = Some(r);
+            r
         };
         let grant =
             SpsGrant { subframe: r.next, subchannel: r.subchannel, subchannels: self.len, rri_ms: self.rri as u16 };
@@ -257,12 +256,12 @@ impl SpsMac {
         let p = self.rri;
         // A resource in the subframe where the next beacon arrives (n + P) would carry
         // that beacon instead, every other period: the window ends at n + P - 1.
-        let t2 = (c.t2_ms as u64).min(p - 1).max(c.t1_ms as u64);
+        let t2 = u64::from(c.t2_ms).min(p - 1).max(u64::from(c.t1_ms));
         let positions = (c.subchannels as u16).saturating_sub(self.len) + 1;
         let counter = self.draw_counter(rng);
         // Step 1: every single-subframe candidate in [n + T1, n + T2], index
         // (y - y0)·positions + x.
-        let (y0, y1) = (n + c.t1_ms as u64, n + t2);
+        let (y0, y1) = (n + u64::from(c.t1_ms), n + t2);
         let pos = positions as usize;
         let total = (y1 - y0 + 1) as usize * pos;
         let at = |i: usize| (y0 + (i / pos) as u64, (i % pos) as u16);
@@ -287,7 +286,7 @@ impl SpsMac {
                     // Same interval: every occurrence of the candidate has its phase.
                     y > h.subframe && (y - h.subframe) % p == 0
                 } else {
-                    (0..counter as u64).any(|j| {
+                    (0..u64::from(counter)).any(|j| {
                         let target = y + j * p;
                         target > h.subframe && (target - h.subframe) % h.rri == 0
                     })
@@ -310,7 +309,9 @@ impl SpsMac {
             out.copy_from_slice(&own_out);
             for (rsrp, hit) in &blocks {
                 if *rsrp > th {
-                    hit.iter().for_each(|&i| out[i] = true);
+                    for &i in hit {
+                        out[i] = true;
+                    }
                 }
             }
             remaining = (0..total).filter(|&i| !out[i]).map(at).collect();
@@ -324,7 +325,7 @@ impl SpsMac {
             remaining = (0..total).filter(|&i| !own_out[i]).map(at).collect();
         }
         if remaining.is_empty() {
-            remaining = (0..positions).map(|x| (n + c.t1_ms as u64, x)).collect();
+            remaining = (0..positions).map(|x| (n + u64::from(c.t1_ms), x)).collect();
         }
         let left = remaining.len();
         // Steps 6-7: rank by the average sensed power at the candidate's subframes one,
@@ -346,7 +347,7 @@ impl SpsMac {
     /// The linear mean of the sensed power over a candidate's subchannels at its
     /// subframe minus k·100 ms (k ≥ 1) within the sensing window [mW].
     fn avg_rssi(&self, (y, x): (u64, u16), n: u64) -> f64 {
-        let w = self.c.sensing_window_ms as u64;
+        let w = u64::from(self.c.sensing_window_ms);
         let nsub = self.c.subchannels as usize;
         let step = self.rri.min(100);
         let (mut sum, mut count) = (0.0, 0u32);
@@ -370,7 +371,7 @@ impl SpsMac {
         if count == 0 {
             0.0
         } else {
-            sum / count as f64
+            sum / f64::from(count)
         }
     }
 }

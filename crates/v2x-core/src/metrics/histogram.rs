@@ -33,7 +33,7 @@ impl Histogram {
             None => self.overflow += 1,
         }
         self.count += 1;
-        self.sum_ns += ns as u128;
+        self.sum_ns += u128::from(ns);
         self.max_ns = self.max_ns.max(ns);
     }
     /// Its resolution [ns].

@@ -127,7 +127,7 @@ impl LastInfo {
         if v <= Self::DENSE_MAX_VEHICLES {
             LastInfo::Dense { v, cells: vec![(NEVER, SimTime::ZERO); v * v] }
         } else {
-            LastInfo::Sparse(vec![Default::default(); v])
+            LastInfo::Sparse(vec![std::collections::HashMap::default(); v])
         }
     }
 
@@ -268,7 +268,7 @@ impl Metrics {
             }
             ExternalInput::Payload { .. } => {
                 e.payloads_received += 1;
-                e.payloads_dropped += dropped as u64;
+                e.payloads_dropped += u64::from(dropped);
             }
         }
     }
@@ -294,7 +294,7 @@ impl Metrics {
         }
         self.close_past_deadline(s as usize, g);
         let log = &self.beacons[s as usize];
-        if msg_id as u64 != log.base as u64 + log.open.len() as u64 {
+        if u64::from(msg_id) != u64::from(log.base) + log.open.len() as u64 {
             self.anomalies += 1;
             return;
         }
@@ -338,7 +338,7 @@ impl Metrics {
     }
 
     fn close(&mut self, r: BeaconRec) {
-        self.never_sent += !r.sent as u64;
+        self.never_sent += u64::from(!r.sent);
         if r.pairs.is_empty() {
             return;
         }
@@ -350,7 +350,7 @@ impl Metrics {
                 continue;
             }
             self.pairs.intended += 1;
-            self.awareness.intended += (p & IN_RANGE != 0) as u64;
+            self.awareness.intended += u64::from(p & IN_RANGE != 0);
             let cause = match state {
                 P_DELIVERED => continue,
                 P_NONE if !r.sent => &mut self.causes.never_sent,
@@ -366,10 +366,10 @@ impl Metrics {
             let in_budget = delay <= self.budget;
             self.delay.add(delay);
             self.pairs.delivered += 1;
-            self.pairs.delivered_in_budget += in_budget as u64;
+            self.pairs.delivered_in_budget += u64::from(in_budget);
             if r.pairs[j as usize] & IN_RANGE != 0 {
                 self.awareness.delivered += 1;
-                self.awareness.delivered_in_budget += in_budget as u64;
+                self.awareness.delivered_in_budget += u64::from(in_budget);
             }
         }
     }
@@ -392,7 +392,7 @@ impl Metrics {
             }
         }
         if f.kind == FrameKind::Beacon && tx < self.vehicles {
-            self.cw_sum += cw as u64;
+            self.cw_sum += u64::from(cw);
             self.cw_n += 1;
             if let Some(r) = self.beacons.get_mut(f.origin as usize).and_then(|l| l.get_mut(f.msg_id)) {
                 r.sent = true;
@@ -454,7 +454,7 @@ impl Metrics {
                 RxOutcome::SinrCollision | RxOutcome::ReceiverBusy => frames.collisions += 1,
                 _ => {}
             }
-            payload_receptions += (payload && decoded) as u64;
+            payload_receptions += u64::from(payload && decoded);
             if j >= v as usize {
                 continue;
             }
@@ -464,7 +464,7 @@ impl Metrics {
                     prr.resize(b + 1, [0, 0]);
                 }
                 prr[b][0] += 1;
-                prr[b][1] += decoded as u64;
+                prr[b][1] += u64::from(decoded);
             }
             if f.origin as usize == j || f.origin >= v || payload {
                 continue;

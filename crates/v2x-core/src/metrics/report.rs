@@ -212,7 +212,7 @@ impl Metrics {
         if self.vehicles == 0 || span <= 0.0 {
             return 0.0;
         }
-        self.generated_in_window as f64 / (self.vehicles as f64 * span)
+        self.generated_in_window as f64 / (f64::from(self.vehicles) * span)
     }
 
     /// Mean of the RSU power samples taken at or after warmup [dBm] (None without RSUs).
@@ -232,7 +232,7 @@ impl Metrics {
             .sorted_states()
             .into_iter()
             .filter(|(j, s, _)| *j < self.vehicles && s.t >= self.warmup)
-            .map(|(_, s, _)| s.n_est as f64)
+            .map(|(_, s, _)| f64::from(s.n_est))
             .collect();
         (!xs.is_empty()).then(|| xs.iter().sum::<f64>() / xs.len() as f64)
     }

@@ -56,13 +56,13 @@ impl NodeMachine for Node {
         dispatch!(self, n => n.id())
     }
     fn start(&mut self, now: SimTime) {
-        dispatch!(self, n => n.start(now))
+        dispatch!(self, n => n.start(now));
     }
     fn handle_downlink(&mut self, d: &Downlink) {
-        dispatch!(self, n => n.handle_downlink(d))
+        dispatch!(self, n => n.handle_downlink(d));
     }
     fn handle_step(&mut self, now: SimTime) {
-        dispatch!(self, n => n.handle_step(now))
+        dispatch!(self, n => n.handle_step(now));
     }
     fn poll_uplink(&mut self) -> Option<Uplink> {
         dispatch!(self, n => n.poll_uplink())

@@ -77,7 +77,7 @@ impl Rsu {
 
     /// Forwarding queue length, the request handed to the channel included.
     pub fn queue_len(&self) -> usize {
-        self.queue.len() + self.pending.is_some() as usize
+        self.queue.len() + usize::from(self.pending.is_some())
     }
 
     /// Whether a relay of this beacon is queued or handed to the channel.

@@ -329,7 +329,7 @@ impl Vehicle {
             // Supersede: the new request replaces the one still waiting for the medium.
             Some(Phase::Pending) => {
                 self.dropped += 1;
-                self.start_service(frame, now)
+                self.start_service(frame, now);
             }
             Some(Phase::OnAir) => {
                 if self.queued.replace(frame).is_some() {
@@ -345,7 +345,7 @@ impl Vehicle {
             return;
         }
         let Some(s) = self.service.as_mut() else { return };
-        if !s.acked && (s.frame.attempt as u32) < self.sc.max_retransmissions {
+        if !s.acked && u32::from(s.frame.attempt) < self.sc.max_retransmissions {
             s.phase = Phase::AwaitAck(now + self.sc.ack_timeout);
         } else {
             self.service = None;
@@ -391,8 +391,8 @@ impl Vehicle {
 
     fn state(&self, now: SimTime) -> NodeState {
         let n_est = self.density.count(now);
-        let pending = matches!(self.service, Some(Service { phase: Phase::Pending, .. })) as u32
-            + self.sps_pending.is_some() as u32;
+        let pending = u32::from(matches!(self.service, Some(Service { phase: Phase::Pending, .. })))
+            + u32::from(self.sps_pending.is_some());
         // The window of the beacon in service (doubled for a retransmission), else the
         // one a new beacon would use.
         let cw = match self.service {
@@ -408,9 +408,9 @@ impl Vehicle {
             beacon_rate_hz: self.rate_hz,
             tx_power_dbm: self.sc.vehicle_tx_power_dbm,
             queue_len: pending
-                + self.queued.is_some() as u32
+                + u32::from(self.queued.is_some())
                 + self.payloads.len() as u32
-                + self.payload_tx.is_some() as u32,
+                + u32::from(self.payload_tx.is_some()),
             dropped: self.dropped,
         }
     }
@@ -583,7 +583,7 @@ impl NodeMachine for Vehicle {
             Some(Service { phase: Phase::Pending | Phase::OnAir, acked, frame, .. }) => {
                 if self.queued.is_some() {
                     TxEndReaction::Step
-                } else if !acked && (frame.attempt as u32) < self.sc.max_retransmissions {
+                } else if !acked && u32::from(frame.attempt) < self.sc.max_retransmissions {
                     TxEndReaction::Timer { after: self.sc.ack_timeout, unless_relay_of: Some(frame.msg_id) }
                 } else {
                     TxEndReaction::Nothing

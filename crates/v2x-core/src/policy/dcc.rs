@@ -270,7 +270,7 @@ mod tests {
                 (0..n).map(|_| Limeric::new(&c, SimDuration::from_millis(1), 0.001, 1000.0)).collect();
             let mut cbr = 0.0;
             for _ in 0..3000 {
-                cbr = ls.iter().map(|l| l.delta()).sum::<f64>().min(1.0);
+                cbr = ls.iter().map(super::Limeric::delta).sum::<f64>().min(1.0);
                 for l in &mut ls {
                     l.observe(cbr);
                     l.update();

@@ -26,7 +26,7 @@ impl PaperRateGame {
     }
     /// U(R) at density `n_est`.
     pub fn utility(&self, rate_hz: f64, n_est: u32) -> f64 {
-        let density = n_est as f64 / self.n_scale;
+        let density = f64::from(n_est) / self.n_scale;
         self.w_f * rate_hz - self.w_c * rate_hz * density.powf(self.exponent)
     }
     /// The best response to density `n_est`: the rate to use from now on [Hz];

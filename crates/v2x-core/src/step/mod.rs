@@ -94,7 +94,7 @@ impl Round {
     /// Drop the nodes `keep` refuses (a node lost while the round was under way).
     pub fn retain(&mut self, mut keep: impl FnMut(NodeId) -> bool) {
         self.now.retain(|&id| keep(id));
-        for (_, ids) in self.ahead.iter_mut() {
+        for (_, ids) in &mut self.ahead {
             ids.retain(|&id| keep(id));
         }
     }
@@ -334,7 +334,7 @@ impl Coordinator {
         if channel_event {
             self.group_open = false;
         }
-        let instants = !round.now.is_empty() as u64 + round.ahead.len() as u64;
+        let instants = u64::from(!round.now.is_empty()) + round.ahead.len() as u64;
         if instants > 0 {
             self.stats.answer_instants += instants;
             if !self.group_open {
@@ -382,7 +382,7 @@ impl Coordinator {
                     TxEndReaction::Nothing => false,
                 };
                 if step {
-                    self.stats.steps_tx_end += !s.stepped as u64;
+                    self.stats.steps_tx_end += u64::from(!s.stepped);
                 } else {
                     s.reactive = s.reactive_after_tx_end;
                     s.on_tx_end = TxEndReaction::Nothing;
@@ -400,7 +400,7 @@ impl Coordinator {
                 }
                 s.rx_waiting += 1;
                 let react = s.reactive.reacts_to(f.kind);
-                self.stats.steps_rx += (react && !s.stepped) as u64;
+                self.stats.steps_rx += u64::from(react && !s.stepped);
                 react
             }
             // A DCC vehicle acts on its CBR at its own (active) update timer; an SPS

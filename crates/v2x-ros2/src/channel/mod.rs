@@ -130,7 +130,7 @@ impl ChannelSide {
 
     /// The writers of each node's steps: node processes accept steps only from them.
     pub(super) fn downlink_gids(&self) -> Vec<Gid> {
-        self.ends.down_pubs.iter().map(|p| p.gid()).collect()
+        self.ends.down_pubs.iter().map(ros2_client::Publisher::gid).collect()
     }
 
     /// In one process: each node may only be bound to its own, known writer.
@@ -495,8 +495,8 @@ impl ChannelSide {
         stats.steps_ahead = st.steps_ahead;
         stats.held_instants = st.held_instants;
         stats.answers = st.answers;
-        stats.forged_downlinks = self.peers.iter().map(|p| p.forged_reported as u64).sum();
-        stats.node_anomalies = self.peers.iter().map(|p| p.anomalies_reported as u64).sum();
+        stats.forged_downlinks = self.peers.iter().map(|p| u64::from(p.forged_reported)).sum();
+        stats.node_anomalies = self.peers.iter().map(|p| u64::from(p.anomalies_reported)).sum();
         stats.tainted = stats.node_anomalies > 0 || stats.answers_to_unsent_steps > 0;
         let _ = self.ends.clock_pub.async_publish(msgs::Clock { clock: final_t.into() }).await;
         live.finish().await;

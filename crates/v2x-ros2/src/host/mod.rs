@@ -113,30 +113,29 @@ impl NodeHost {
                     Some(rn.create_publisher::<msgs::Heartbeat>(&hb, None).map_err(setup("heartbeat publisher"))?);
             }
             uplink_gids.push(up.gid());
-            let feed = match sc.is_external(id) {
-                false => None,
-                true => {
-                    let ev = &sc.external.vehicles[(id - sc.emulated) as usize];
-                    let (feed, task) = external::start_feed(
-                        &mut rn,
-                        ev,
-                        sc.external.max_payload_bytes,
-                        sc.external.max_queued_payloads,
-                        shutdown_rx.clone(),
-                    )
-                    .map_err(Ros2Error::Setup)?;
-                    feeds.push(feed.clone());
-                    feed_tasks.push(task);
-                    Some(ExternalEnds {
-                        feed,
-                        topic: ev.pose_topic(),
-                        pose_type: ev.pose_type,
-                        stale_after: sc.external.stale_after,
-                        first_pose_timeout: Duration::from_secs_f64(sc.external.first_pose_timeout_s),
-                        last_pose: SimTime::ZERO,
-                        stale_logged: false,
-                    })
-                }
+            let feed = if sc.is_external(id) {
+                let ev = &sc.external.vehicles[(id - sc.emulated) as usize];
+                let (feed, task) = external::start_feed(
+                    &mut rn,
+                    ev,
+                    sc.external.max_payload_bytes,
+                    sc.external.max_queued_payloads,
+                    shutdown_rx.clone(),
+                )
+                .map_err(|e| Ros2Error::Setup(e.to_string()))?;
+                feeds.push(feed.clone());
+                feed_tasks.push(task);
+                Some(ExternalEnds {
+                    feed,
+                    topic: ev.pose_topic(),
+                    pose_type: ev.pose_type,
+                    stale_after: sc.external.stale_after,
+                    first_pose_timeout: Duration::from_secs_f64(sc.external.first_pose_timeout_s),
+                    last_pose: SimTime::ZERO,
+                    stale_logged: false,
+                })
+            } else {
+                None
             };
             let ends = NodeEnds {
                 run_id: run_id.clone(),

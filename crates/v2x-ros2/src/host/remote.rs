@@ -58,7 +58,7 @@ pub(crate) async fn run_remote(
     let config: Config =
         serde_json::from_str(&seen.msg.config_json).map_err(|e| bad(format!("not a scenario: {e}")))?;
     let sc = Arc::new(Scenario::new(&config).map_err(|e| bad(e.to_string()))?);
-    let ids = spec.resolve(&sc).map_err(bad)?;
+    let ids = spec.resolve(&sc).map_err(|e| bad(e.to_string()))?;
     if let Some(admit) = &opts.admit {
         admit(&v2x_core::budget::estimate(&sc, v2x_core::budget::Hosting::Ros2 { hosted: ids.len() as u32 }))
             .map_err(|e| bad(e.to_string()))?;

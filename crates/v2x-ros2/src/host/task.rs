@@ -317,7 +317,7 @@ impl Task {
 
     /// The downlinks dropped and the anomalies so far, as an answer carries them.
     fn counts(&self) -> (u32, u32) {
-        (self.forged.min(u32::MAX as u64) as u32, self.anomalies.min(u32::MAX as u64) as u32)
+        (self.forged.min(u64::from(u32::MAX)) as u32, self.anomalies.min(u64::from(u32::MAX)) as u32)
     }
 
     /// Step the machine at `t` with the step's deliveries, answer, and publish its state
