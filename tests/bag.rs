@@ -6,20 +6,11 @@
 //! The readers come from PyPI (`tests/setup.sh`). Without them the reader test says so
 //! and passes, unless `V2X_REQUIRE_INTEROP` is set (CI sets it): then it fails.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{bin, lo_netns, ok, science, summary};
+use std::path::Path;
 use std::process::{Command, Output};
-
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_v2x-emu")
-}
-
-fn lo_netns() -> Option<PathBuf> {
-    if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
-        return None;
-    }
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/tools/lo-netns");
-    p.exists().then_some(p)
-}
 
 fn run(transport: &str, out: &Path, extra: &[&str], domain_id: u16) -> Output {
     let mut c = match (transport, lo_netns()) {
@@ -33,25 +24,6 @@ fn run(transport: &str, out: &Path, extra: &[&str], domain_id: u16) -> Output {
     c.env("ROS_DOMAIN_ID", domain_id.to_string());
     c.args(["run", "--transport", transport, "--quiet", "--out"]).arg(out).args(extra);
     c.output().unwrap()
-}
-
-fn ok(o: &Output, what: &str) {
-    assert!(
-        o.status.success(),
-        "{what} failed ({}):\n{}\n{}",
-        o.status,
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
-
-fn science(dir: &Path) -> serde_json::Value {
-    let mut v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
-    let o = v.as_object_mut().unwrap();
-    o.remove("wall_time_s");
-    o.remove("transport");
-    v
 }
 
 const ARGS: [&str; 8] = ["--vehicles", "20", "--duration", "5", "--seed", "3", "--radius", "250"];
@@ -69,8 +41,8 @@ fn both_transports_record_the_same_bytes_and_recording_changes_no_result() {
     ok(&run("ros2", &ros2, &args, 150), "ros2 run with --record");
     ok(&run("direct", &plain, &ARGS, 150), "direct run");
     // The recording changes nothing the run measures, and neither does the transport.
-    assert_eq!(science(&direct), science(&plain), "recording changed summary.json");
-    assert_eq!(science(&direct), science(&ros2), "transports differ");
+    assert_eq!(science(summary(&direct)), science(summary(&plain)), "recording changed summary.json");
+    assert_eq!(science(summary(&direct)), science(summary(&ros2)), "transports differ");
     for f in ["timeseries.csv", "nodes.csv", "delay_cdf.csv"] {
         assert_eq!(std::fs::read(direct.join(f)).unwrap(), std::fs::read(plain.join(f)).unwrap(), "{f}");
     }

@@ -1,22 +1,15 @@
 //! The `v2x-emu` binary, black box: outputs, determinism, config errors.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_v2x-emu"))
-}
+use common::{command, science};
+use std::path::Path;
 
 fn run_to(dir: &Path, args: &[&str]) -> serde_json::Value {
-    let out = bin().arg("run").args(args).arg("--out").arg(dir).arg("--quiet").output().unwrap();
+    let out = command().arg("run").args(args).arg("--out").arg(dir).arg("--quiet").output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = std::fs::read_to_string(dir.join("summary.json")).unwrap();
     serde_json::from_str(&text).unwrap()
-}
-
-fn without_wall_time(mut v: serde_json::Value) -> serde_json::Value {
-    v.as_object_mut().unwrap().remove("wall_time_s");
-    v
 }
 
 #[test]
@@ -41,7 +34,7 @@ fn same_seed_same_summary_byte_for_byte_and_other_seeds_differ() {
             "{f}"
         );
     }
-    assert_eq!(without_wall_time(a.clone()), without_wall_time(b));
+    assert_eq!(science(a.clone()), science(b));
     let c =
         run_to(&d.path().join("c"), &["--transport", "direct", "--vehicles", "30", "--duration", "8", "--seed", "8"]);
     assert_ne!(a["delay_s"], c["delay_s"]);
@@ -103,7 +96,7 @@ fn default_run_writes_every_summary_field_and_the_csvs() {
 }
 
 fn run_err(args: &[&str]) -> String {
-    let out = bin().args(["run", "--transport", "direct"]).args(args).arg("--quiet").output().unwrap();
+    let out = command().args(["run", "--transport", "direct"]).args(args).arg("--quiet").output().unwrap();
     assert!(!out.status.success(), "should fail: {args:?}");
     let e = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(!e.contains("panicked"), "no panic: {e}");
@@ -138,7 +131,7 @@ fn bad_configs_are_rejected_with_the_key_and_range() {
 
 #[test]
 fn config_subcommand_prints_a_complete_file_that_round_trips() {
-    let out = bin().args(["config", "--preset", "baseline"]).output().unwrap();
+    let out = command().args(["config", "--preset", "baseline"]).output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     let c = v2x_core::config::Config::from_toml_str(&text, "printed").unwrap();

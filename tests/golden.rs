@@ -7,6 +7,9 @@
 //! purpose re-records them with `V2X_GOLDEN_UPDATE=1 cargo test --release --test golden`
 //! and says in its note which presets moved.
 
+mod common;
+
+use common::dds;
 use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -34,18 +37,6 @@ fn digests_path() -> PathBuf {
 
 fn sha256(bytes: &[u8]) -> String {
     Sha256::digest(bytes).iter().map(|b| format!("{b:02x}")).collect()
-}
-
-/// A command that speaks DDS: inside `../shared/tools/lo-netns` unless already in one.
-fn dds(program: &str) -> Command {
-    let wrapper = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/tools/lo-netns");
-    if std::env::var("V2X_IN_LO_NETNS").as_deref() != Ok("1") && wrapper.exists() {
-        let mut c = Command::new(wrapper);
-        c.arg(program);
-        c
-    } else {
-        Command::new(program)
-    }
 }
 
 /// Run every scenario on `transport` and return "scenario/file" → digest.

@@ -4,19 +4,13 @@
 //! nothing while an enrolled one reads `/v2x/*/rx`. Run inside `lo-netns`, like every
 //! DDS test.
 
-use std::path::Path;
+mod common;
+
+use common::{bin, finish, root, science, summary};
 #[cfg(feature = "security")]
 use std::path::PathBuf;
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_v2x-emu")
-}
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
 
 /// A command on its own DDS domain (tests run in parallel).
 fn on_domain(program: &str, domain: u16) -> Command {
@@ -34,18 +28,6 @@ fn secured<'a>(c: &'a mut Command, keystore: &Path) -> &'a mut Command {
     c.env("ROS_SECURITY_ENABLE", "true").env("ROS_SECURITY_KEYSTORE", keystore).env("ROS_SECURITY_STRATEGY", "Enforce")
 }
 
-fn wait_with_timeout(mut child: Child, secs: u64) -> Output {
-    let t0 = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if t0.elapsed() > Duration::from_secs(secs) {
-            let _ = child.kill();
-            panic!("timed out after {secs} s");
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    child.wait_with_output().unwrap()
-}
-
 /// Without the `security` feature the security tests do not exist: say so loudly when
 /// CI asked for them.
 #[cfg(not(feature = "security"))]
@@ -58,15 +40,6 @@ fn security_tests_need_the_security_feature() {
     eprintln!("skipped: DDS Security tests (build with --features security)");
 }
 
-fn summary(dir: &Path) -> serde_json::Value {
-    let mut v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
-    let o = v.as_object_mut().unwrap();
-    o.remove("wall_time_s");
-    o.remove("transport");
-    v
-}
-
 #[cfg(feature = "security")]
 fn direct(dir: &Path, args: &[&str]) -> serde_json::Value {
     let o = Command::new(bin())
@@ -77,7 +50,7 @@ fn direct(dir: &Path, args: &[&str]) -> serde_json::Value {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    summary(dir)
+    science(summary(dir))
 }
 
 /// An insider forging the channel's steps (`--fault-forge`, a step `seq + 1` sent right
@@ -96,7 +69,7 @@ fn a_forged_step_taints_the_run_and_exits_4() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(4), "{e}");
     assert!(e.contains("tainted"), "{e}");
-    let s = summary(&out);
+    let s = science(summary(&out));
     assert_eq!(s["tainted"], serde_json::json!(true), "{s}");
     let t: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("transport.json")).unwrap()).unwrap();
@@ -139,7 +112,7 @@ fn one_forged_data_frag_packet_cannot_take_the_hosts_memory() {
         }
         std::thread::sleep(Duration::from_millis(20));
     }
-    let o = wait_with_timeout(child, 60);
+    let o = finish(child, std::time::Duration::from_secs(60));
     let e = std::fs::read_to_string(d.path().join("bomb.log")).unwrap();
     assert!(e.contains("refused an allocation of 3750000000 bytes"), "{}", &e[..e.len().min(2000)]);
     assert!(!o.status.success());
@@ -191,8 +164,9 @@ fn with_security_only_enrolled_peers_read_and_results_are_unchanged() {
     std::thread::sleep(Duration::from_millis(500));
     let enrolled = echo(domain, Some(&ks), &["--count", "3", "--timeout", "15", "--enclave", "/observer"]);
     let outsider = echo(domain, None, &["--timeout", "6"]);
-    let (enrolled, outsider) = (wait_with_timeout(enrolled, 30), wait_with_timeout(outsider, 30));
-    let r = wait_with_timeout(run, 60);
+    let (enrolled, outsider) =
+        (finish(enrolled, std::time::Duration::from_secs(30)), finish(outsider, std::time::Duration::from_secs(30)));
+    let r = finish(run, std::time::Duration::from_secs(60));
     let re = std::fs::read_to_string(&log).unwrap();
     assert!(r.status.success(), "{re}");
     // The outsider's packets are not logged one line each (RustDDS's message receiver
@@ -206,7 +180,7 @@ fn with_security_only_enrolled_peers_read_and_results_are_unchanged() {
     assert!(eo.contains("rx_power_dbm") || eo.contains("sinr_db"), "enrolled stdout: {}", &eo[..eo.len().min(500)]);
     let oe = String::from_utf8_lossy(&outsider.stderr);
     assert!(oe.contains("echo: 0 messages on /v2x/veh_0/rx"), "outsider: {oe}");
-    assert_eq!(summary(&d.path().join("secure")), direct(&d.path().join("direct"), &args));
+    assert_eq!(science(summary(&d.path().join("secure"))), direct(&d.path().join("direct"), &args));
 }
 
 /// An independent DDS (Cyclone, no credentials) against a secured run: it reads no

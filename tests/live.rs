@@ -7,12 +7,11 @@
 //! The client's modules come from PyPI (`tests/setup.sh`). Without them the client test
 //! says so and passes, unless `V2X_REQUIRE_INTEROP` is set (CI sets it): then it fails.
 
+mod common;
+
+use common::bin;
 use std::path::Path;
 use std::process::Command;
-
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_v2x-emu")
-}
 
 #[test]
 fn a_websocket_client_receives_and_decodes_the_live_scene() {

@@ -7,76 +7,12 @@
 //! Every process of a test must share one network namespace that holds only loopback:
 //! a test not already inside `../shared/tools/lo-netns` runs itself again inside one.
 
+mod common;
+
+use common::{bin, finish, inside_lo_netns, science, spawn, stderr, summary, v2x_on};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Child, Command};
 use std::time::{Duration, Instant};
-
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_v2x-emu")
-}
-
-/// True when this process may go on (it is inside lo-netns); otherwise it runs test
-/// `name` again inside lo-netns, asserts that it passed, and returns false.
-fn inside_lo_netns(name: &str) -> bool {
-    if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
-        return true;
-    }
-    let wrapper = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/tools/lo-netns");
-    assert!(
-        wrapper.exists(),
-        "{} is missing: DDS tests must not run outside a loopback-only namespace",
-        wrapper.display()
-    );
-    let exe = std::env::current_exe().unwrap();
-    let out =
-        Command::new(wrapper).arg(exe).args([name, "--exact", "--nocapture", "--test-threads", "1"]).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{name} inside lo-netns failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    false
-}
-
-fn v2x(domain: u16, args: &[&str]) -> Command {
-    let mut c = Command::new(bin());
-    c.env("ROS_DOMAIN_ID", domain.to_string()).args(args);
-    c
-}
-
-fn spawn(mut c: Command) -> Child {
-    c.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap()
-}
-
-/// Wait for a child at most `limit`, then kill it: no test may hang.
-fn finish(mut child: Child, limit: Duration) -> Output {
-    let t0 = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if t0.elapsed() > limit {
-            let _ = child.kill();
-            let out = child.wait_with_output().unwrap();
-            panic!("process hung for {limit:?}; stderr: {}", String::from_utf8_lossy(&out.stderr));
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    child.wait_with_output().unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).to_string()
-}
-
-fn summary(dir: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
-}
-
-fn science(mut v: serde_json::Value) -> serde_json::Value {
-    let o = v.as_object_mut().unwrap();
-    o.remove("wall_time_s");
-    o.remove("transport");
-    v
-}
 
 const SCENARIO: [&str; 6] = ["--vehicles", "10", "--duration", "6", "--seed", "3"];
 
@@ -111,14 +47,14 @@ fn channel_cmd(domain: u16, out: &Path, extra: &[&str]) -> Command {
     let mut args = vec!["channel", "--quiet", "--start-timeout", "30", "--out", out.to_str().unwrap()];
     args.extend(SCENARIO);
     args.extend(extra);
-    v2x(domain, &args)
+    v2x_on(domain, &args)
 }
 
 /// The channel and node processes hosting `groups`; returns the channel's output dir.
 fn split_run(domain: u16, groups: &[&str], tmp: &Path, name: &str) -> PathBuf {
     let out = tmp.join(name);
     let ch = spawn(channel_cmd(domain, &out, &["--record"]));
-    let nodes: Vec<Child> = groups.iter().map(|g| spawn(v2x(domain, &["nodes", "--ids", g]))).collect();
+    let nodes: Vec<Child> = groups.iter().map(|g| spawn(v2x_on(domain, &["nodes", "--ids", g]))).collect();
     let o = finish(ch, Duration::from_secs(90));
     assert!(o.status.success(), "channel failed: {}", stderr(&o));
     for n in nodes {
@@ -176,10 +112,10 @@ fn split_runs_with_lte_v2x_and_dcc_give_the_direct_results() {
         let out = d.path().join(format!("{name}-split"));
         let mut args = vec!["channel", "--quiet", "--start-timeout", "30", "--out", out.to_str().unwrap()];
         args.extend(&scenario);
-        let ch = spawn(v2x(domain, &args));
+        let ch = spawn(v2x_on(domain, &args));
         let nodes: Vec<Child> = ["veh_0-5,rsu_0-1", "veh_6-11,rsu_2-3"]
             .iter()
-            .map(|g| spawn(v2x(domain, &["nodes", "--ids", g])))
+            .map(|g| spawn(v2x_on(domain, &["nodes", "--ids", g])))
             .collect();
         let o = finish(ch, Duration::from_secs(90));
         assert!(o.status.success(), "channel failed: {}", stderr(&o));
@@ -251,10 +187,10 @@ fn membership_refuses_and_names_what_is_wrong() {
     }
     let d = tempfile::tempdir().unwrap();
     // Nodes missing at the start timeout are named, as ranges.
-    let part = spawn(v2x(24, &["nodes", "--ids", "veh_0-1,rsu_0", "--quiet"]));
+    let part = spawn(v2x_on(24, &["nodes", "--ids", "veh_0-1,rsu_0", "--quiet"]));
     let mut args = vec!["channel", "--quiet", "--start-timeout", "3"];
     args.extend(SCENARIO);
-    let o = finish(spawn(v2x(24, &args)), Duration::from_secs(30));
+    let o = finish(spawn(v2x_on(24, &args)), Duration::from_secs(30));
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("did not announce themselves within 3 s: veh_2-9, rsu_1-3"), "{}", stderr(&o));
     let _ = finish(part, Duration::from_secs(30));
@@ -262,9 +198,9 @@ fn membership_refuses_and_names_what_is_wrong() {
     // A second process announcing a node that is already hosted is refused, saying so.
     let out = d.path().join("dup");
     let ch = spawn(channel_cmd(25, &out, &["--pace", "2"]));
-    let all = spawn(v2x(25, &["nodes", "--ids", "all"]));
+    let all = spawn(v2x_on(25, &["nodes", "--ids", "all"]));
     std::thread::sleep(Duration::from_millis(1500));
-    let o = finish(spawn(v2x(25, &["nodes", "--ids", "veh_2"])), Duration::from_secs(30));
+    let o = finish(spawn(v2x_on(25, &["nodes", "--ids", "veh_2"])), Duration::from_secs(30));
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("the channel refused veh_2: veh_2 is already hosted by another process"),
@@ -279,10 +215,10 @@ fn membership_refuses_and_names_what_is_wrong() {
 
     // An id outside the scenario is refused before any announcement.
     let ch = spawn(channel_cmd(26, &d.path().join("outside"), &[]));
-    let o = finish(spawn(v2x(26, &["nodes", "--ids", "veh_0-9,rsu_0-3,veh_12"])), Duration::from_secs(30));
+    let o = finish(spawn(v2x_on(26, &["nodes", "--ids", "veh_0-9,rsu_0-3,veh_12"])), Duration::from_secs(30));
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("veh_12 not in the scenario (10 vehicles"), "{}", stderr(&o));
-    let all = spawn(v2x(26, &["nodes", "--ids", "all"]));
+    let all = spawn(v2x_on(26, &["nodes", "--ids", "all"]));
     assert!(finish(ch, Duration::from_secs(60)).status.success());
     let _ = finish(all, Duration::from_secs(30));
 
@@ -292,13 +228,13 @@ fn membership_refuses_and_names_what_is_wrong() {
     let cha = spawn(channel_cmd(27, &a, &["--run-id", "runA"]));
     let mut args_b = vec!["channel", "--quiet", "--run-id", "runB", "--out", b.to_str().unwrap()];
     args_b.extend(["--vehicles", "6", "--duration", "4", "--seed", "4"]);
-    let chb = spawn(v2x(27, &args_b));
+    let chb = spawn(v2x_on(27, &args_b));
     std::thread::sleep(Duration::from_secs(1));
-    let o = finish(spawn(v2x(27, &["nodes", "--ids", "all"])), Duration::from_secs(30));
+    let o = finish(spawn(v2x_on(27, &["nodes", "--ids", "all"])), Duration::from_secs(30));
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("several runs on this domain (runA, runB): pass --run-id"), "{}", stderr(&o));
-    let na = spawn(v2x(27, &["nodes", "--ids", "all", "--run-id", "runA"]));
-    let nb = spawn(v2x(27, &["nodes", "--ids", "all", "--run-id", "runB"]));
+    let na = spawn(v2x_on(27, &["nodes", "--ids", "all", "--run-id", "runA"]));
+    let nb = spawn(v2x_on(27, &["nodes", "--ids", "all", "--run-id", "runB"]));
     for c in [cha, chb, na, nb] {
         let o = finish(c, Duration::from_secs(60));
         assert!(o.status.success(), "{}", stderr(&o));
@@ -321,9 +257,9 @@ fn a_killed_node_process_is_named_and_ends_the_run() {
     let out = d.path().join("lost");
     let mut args = vec!["channel", "--quiet", "--out", out.to_str().unwrap(), "--vehicles", "20", "--duration", "600"];
     args.extend(["--seed", "3"]);
-    let ch = spawn(v2x(28, &args));
-    let keep = spawn(v2x(28, &["nodes", "--ids", "veh_0-9,rsu_0-3", "--quiet"]));
-    let mut victim = spawn(v2x(28, &["nodes", "--ids", "veh_10-19", "--quiet"]));
+    let ch = spawn(v2x_on(28, &args));
+    let keep = spawn(v2x_on(28, &["nodes", "--ids", "veh_0-9,rsu_0-3", "--quiet"]));
+    let mut victim = spawn(v2x_on(28, &["nodes", "--ids", "veh_10-19", "--quiet"]));
     std::thread::sleep(Duration::from_secs(3));
     victim.kill().unwrap();
     let t0 = Instant::now();
@@ -353,10 +289,10 @@ fn paced_runs_can_go_on_without_lost_nodes() {
     let out = d.path().join("continue");
     let mut args = vec!["channel", "--quiet", "--out", out.to_str().unwrap(), "--pace", "2"];
     args.extend(["--on-node-loss", "continue", "--vehicles", "20", "--duration", "10", "--seed", "3"]);
-    let ch = spawn(v2x(29, &args));
-    let keep = spawn(v2x(29, &["nodes", "--ids", "veh_0-9,rsu_0-3", "--quiet"]));
-    let mut victim = spawn(v2x(29, &["nodes", "--ids", "veh_10-14", "--quiet"]));
-    let rest = spawn(v2x(29, &["nodes", "--ids", "veh_15-19", "--quiet"]));
+    let ch = spawn(v2x_on(29, &args));
+    let keep = spawn(v2x_on(29, &["nodes", "--ids", "veh_0-9,rsu_0-3", "--quiet"]));
+    let mut victim = spawn(v2x_on(29, &["nodes", "--ids", "veh_10-14", "--quiet"]));
+    let rest = spawn(v2x_on(29, &["nodes", "--ids", "veh_15-19", "--quiet"]));
     std::thread::sleep(Duration::from_millis(2500));
     victim.kill().unwrap();
     let o = finish(ch, Duration::from_secs(60));
@@ -374,7 +310,7 @@ fn paced_runs_can_go_on_without_lost_nodes() {
         assert!(finish(c, Duration::from_secs(30)).status.success());
     }
     // At --pace max, continue is refused with a reason.
-    let o = v2x(29, &["channel", "--on-node-loss", "continue"]).output().unwrap();
+    let o = v2x_on(29, &["channel", "--on-node-loss", "continue"]).output().unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("needs a paced run"), "{}", stderr(&o));
 }
@@ -391,8 +327,8 @@ fn sigterm_and_sighup_end_runs_like_ctrl_c() {
         let mut args = vec![role, "--quiet", "--out", out.to_str().unwrap(), "--pace", "realtime"];
         args.extend(["--vehicles", "5", "--duration", "60"]);
         let domain = 30 + u16::from(sig == "-HUP") + 2 * u16::from(role == "channel");
-        let ch = spawn(v2x(domain, &args));
-        let nodes = (role == "channel").then(|| spawn(v2x(domain, &["nodes", "--ids", "all", "--quiet"])));
+        let ch = spawn(v2x_on(domain, &args));
+        let nodes = (role == "channel").then(|| spawn(v2x_on(domain, &["nodes", "--ids", "all", "--quiet"])));
         std::thread::sleep(Duration::from_millis(2500));
         Command::new("kill").args([sig, &ch.id().to_string()]).status().unwrap();
         let o = finish(ch, Duration::from_secs(30));

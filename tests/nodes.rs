@@ -2,17 +2,13 @@
 //! power game, driven by hand with explicit times; and whole networks on the direct
 //! transport for the implicit-ACK rules.
 
-use std::sync::Arc;
-use v2x_core::config::Config;
+mod common;
+
+use common::scenario;
 use v2x_core::direct;
 use v2x_core::node::{Rsu, Vehicle};
 use v2x_core::protocol::{Downlink, Frame, FrameKind, NodeMachine, RxInfo, Uplink};
-use v2x_core::scenario::Scenario;
 use v2x_core::time::SimTime;
-
-fn sc(text: &str) -> Arc<Scenario> {
-    Arc::new(Scenario::new(&Config::from_toml_str(text, "test").unwrap()).unwrap())
-}
 
 fn s(x: f64) -> SimTime {
     SimTime::from_secs_f64(x)
@@ -67,7 +63,7 @@ const MANY: &str = r"
 #[test]
 fn rate_game_drops_to_2_hz_above_44_and_returns_below() {
     // The game's threshold, with every game at t = 1, 2, ... s (aligned clocks).
-    let sc = sc(&format!("{MANY}\n[rate_game]\nclock = \"aligned\"\n"));
+    let sc = scenario(&format!("{MANY}\n[rate_game]\nclock = \"aligned\"\n"));
     for (senders, expect_hz) in [(43u32, 10.0), (44, 2.0)] {
         let mut v = Vehicle::new(0, sc.clone());
         v.start(SimTime::ZERO);
@@ -91,7 +87,7 @@ fn rate_game_drops_to_2_hz_above_44_and_returns_below() {
 /// The instants at which a vehicle generated beacons, with 50 senders heard at 10 Hz
 /// all along (so N_est = 50 > 43.86 and its game switches it to 2 Hz).
 fn beacons_in_a_crowd(id: u32, text: &str, until: f64) -> (Vec<SimTime>, Vehicle) {
-    let sc = sc(text);
+    let sc = scenario(text);
     let mut v = Vehicle::new(id, sc.clone());
     v.start(SimTime::ZERO);
     drain(&mut v);
@@ -152,7 +148,7 @@ fn each_vehicle_runs_its_game_on_its_own_clock_and_redraws_its_phase() {
 
 #[test]
 fn beacons_follow_the_rate_and_cw_follows_the_density() {
-    let sc = sc(MANY);
+    let sc = scenario(MANY);
     let mut v = Vehicle::new(3, sc.clone());
     v.start(SimTime::ZERO);
     drain(&mut v);
@@ -178,7 +174,7 @@ fn beacons_follow_the_rate_and_cw_follows_the_density() {
 
 #[test]
 fn a_new_beacon_supersedes_a_pending_one() {
-    let sc = sc(MANY);
+    let sc = scenario(MANY);
     let mut v = Vehicle::new(0, sc.clone());
     v.start(SimTime::ZERO);
     drain(&mut v);
@@ -192,7 +188,7 @@ fn a_new_beacon_supersedes_a_pending_one() {
 
 #[test]
 fn implicit_ack_cancels_the_retransmission() {
-    let sc = sc(MANY);
+    let sc = scenario(MANY);
     let mut v = Vehicle::new(0, sc.clone());
     v.start(SimTime::ZERO);
     drain(&mut v);
@@ -254,7 +250,7 @@ fn network(rsus: &str, rate_hz: f64) -> String {
 #[test]
 fn with_an_rsu_in_range_no_beacon_is_retransmitted() {
     let text = network("[rsus]\ncount = 1\npositions = [[30.0, 0.0]]", 2.0);
-    let r = direct::run(sc(&text), |_| true);
+    let r = direct::run(scenario(&text), |_| true);
     let f = r.metrics.frames;
     assert!(f.beacons >= 38, "{f:?}");
     assert_eq!(f.retransmissions, 0, "{f:?}");
@@ -265,7 +261,7 @@ fn with_an_rsu_in_range_no_beacon_is_retransmitted() {
 #[test]
 fn without_an_rsu_every_beacon_is_retransmitted_three_times() {
     let text = network("[rsus]\ncount = 0", 2.0);
-    let r = direct::run(sc(&text), |_| true);
+    let r = direct::run(scenario(&text), |_| true);
     let f = r.metrics.frames;
     // Every beacon but possibly the last of each vehicle (cut by the end of the run).
     assert!(f.retransmissions >= 3 * (f.beacons - 2) && f.retransmissions <= 3 * f.beacons, "{f:?}");
@@ -273,7 +269,7 @@ fn without_an_rsu_every_beacon_is_retransmitted_three_times() {
     // Retransmissions off: none at all.
     let text =
         network("[rsus]\ncount = 0", 2.0).replace("rate_game = false", "rate_game = false\nretransmissions = false");
-    let r = direct::run(sc(&text), |_| true);
+    let r = direct::run(scenario(&text), |_| true);
     assert_eq!(r.metrics.frames.retransmissions, 0);
 }
 
@@ -286,7 +282,7 @@ const RSU: &str = r"
 
 #[test]
 fn rsu_relays_once_suppresses_duplicates_and_ages_out() {
-    let sc = sc(RSU);
+    let sc = scenario(RSU);
     let mut r = Rsu::new(10, sc.clone());
     r.start(SimTime::ZERO);
     drain(&mut r);
@@ -320,7 +316,7 @@ fn rsu_relays_once_suppresses_duplicates_and_ages_out() {
 
 #[test]
 fn rsu_power_follows_its_queue() {
-    let sc = sc(RSU);
+    let sc = scenario(RSU);
     let mut r = Rsu::new(10, sc.clone());
     r.start(SimTime::ZERO);
     drain(&mut r);

@@ -17,42 +17,12 @@
 //! so and pass, unless `V2X_REQUIRE_RCL` is set (CI sets it): then they fail. Every
 //! process runs inside ../shared/tools/lo-netns.
 
+mod common;
+
+use common::{bin, finish, inside_lo_netns, json, ok, root, spawn, v2x_on};
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
-use std::time::{Duration, Instant};
-
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_v2x-emu")
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// True when this process may go on (it is inside lo-netns); otherwise it runs test
-/// `name` again inside lo-netns, asserts that it passed, and returns false.
-fn inside_lo_netns(name: &str) -> bool {
-    if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
-        return true;
-    }
-    let wrapper = root().join("../shared/tools/lo-netns");
-    assert!(
-        wrapper.exists(),
-        "{} is missing: DDS tests must not run outside a loopback-only namespace",
-        wrapper.display()
-    );
-    let exe = std::env::current_exe().unwrap();
-    let out =
-        Command::new(wrapper).arg(exe).args([name, "--exact", "--nocapture", "--test-threads", "1"]).output().unwrap();
-    assert!(
-        out.status.success(),
-        "{name} inside lo-netns failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    print!("{}", String::from_utf8_lossy(&out.stdout));
-    false
-}
+use std::process::Command;
+use std::time::Duration;
 
 /// The rclpy venv and the colcon workspace, if set up.
 fn stack() -> Option<(PathBuf, PathBuf)> {
@@ -80,48 +50,6 @@ fn python(st: &(PathBuf, PathBuf), domain: u16, script: &str, args: &[String]) -
     c.args(["-c", &cmd, "python"]).arg(root().join(script)).args(args);
     c.env("ROS_DOMAIN_ID", domain.to_string()).env("RMW_IMPLEMENTATION", "rmw_fastrtps_cpp");
     c
-}
-
-fn v2x(domain: u16, args: &[&str]) -> Command {
-    let mut c = Command::new(bin());
-    c.env("ROS_DOMAIN_ID", domain.to_string()).args(args);
-    c
-}
-
-fn spawn(mut c: Command) -> Child {
-    c.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap()
-}
-
-/// Wait for a child at most `limit`, then kill it: no test may hang.
-fn finish(mut child: Child, limit: Duration) -> Output {
-    let t0 = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if t0.elapsed() > limit {
-            let _ = child.kill();
-            let out = child.wait_with_output().unwrap();
-            panic!(
-                "process hung for {limit:?}; stdout: {}\nstderr: {}",
-                String::from_utf8_lossy(&out.stdout),
-                String::from_utf8_lossy(&out.stderr)
-            );
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    child.wait_with_output().unwrap()
-}
-
-fn ok(o: &Output, what: &str) {
-    assert!(
-        o.status.success(),
-        "{what} failed ({}):\nstdout: {}\nstderr: {}",
-        o.status,
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    );
-}
-
-fn json(p: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))).unwrap()
 }
 
 const YAW: f64 = 0.5;
@@ -282,7 +210,7 @@ fn rclpy_stack_drives_an_external_vehicle_reliable() {
     let d = tempfile::tempdir().unwrap();
     let cfg = scenario(d.path(), 6, 8.0, false);
     let out = d.path().join("run");
-    let emu = spawn(v2x(
+    let emu = spawn(v2x_on(
         41,
         &[
             "run",
@@ -347,10 +275,10 @@ fn rclpy_stack_best_effort_with_channel_and_node_processes() {
     let out = d.path().join("run");
     let (cfg, out_s) = (cfg.to_str().unwrap(), out.to_str().unwrap());
     let args = ["channel", "--config", cfg, "--pace", "realtime", "-q", "--run-id", "rcl-split", "--out", out_s];
-    let chan = spawn(v2x(42, &args));
+    let chan = spawn(v2x_on(42, &args));
     // The external vehicle in a node process of its own, the rest in another.
-    let ego = spawn(v2x(42, &["nodes", "--ids", "ego", "--run-id", "rcl-split", "-q"]));
-    let rest = spawn(v2x(42, &["nodes", "--ids", "veh_0-3,rsu_0-3", "--run-id", "rcl-split", "-q"]));
+    let ego = spawn(v2x_on(42, &["nodes", "--ids", "ego", "--run-id", "rcl-split", "-q"]));
+    let rest = spawn(v2x_on(42, &["nodes", "--ids", "veh_0-3,rsu_0-3", "--run-id", "rcl-split", "-q"]));
     let report = d.path().join("report.json");
     let py = spawn(python(
         &st,
@@ -380,7 +308,7 @@ fn rclpy_observer_decodes_every_topic_and_sees_the_graph() {
     // A PoseStamped stack this time (velocity from successive poses).
     let cfg = scenario(d.path(), 3, 7.0, true);
     let out = d.path().join("run");
-    let emu = spawn(v2x(
+    let emu = spawn(v2x_on(
         43,
         &["run", "--config", cfg.to_str().unwrap(), "--pace", "realtime", "-q", "--out", out.to_str().unwrap()],
     ));

@@ -3,16 +3,11 @@
 //! on the direct transport; the replay of the replay is exact; a tampered record is
 //! found out; bad records and refused combinations name what is wrong.
 
+mod common;
+
+use common::{command, json};
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_v2x-emu"))
-}
-
-fn json(p: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
-}
+use std::process::Output;
 
 fn text(o: &Output) -> String {
     format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
@@ -63,7 +58,7 @@ fn scripted(dir: &Path) -> (usize, usize) {
 }
 
 fn replay(dir: &Path, out: &Path) -> Output {
-    bin().args(["run", "--transport", "direct", "-q", "--replay"]).arg(dir).arg("--out").arg(out).output().unwrap()
+    command().args(["run", "--transport", "direct", "-q", "--replay"]).arg(dir).arg("--out").arg(out).output().unwrap()
 }
 
 #[test]
@@ -138,19 +133,25 @@ fn bad_records_and_refused_runs_name_what_is_wrong() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o).contains("scenario.toml: no such file"), "{}", text(&o));
     // A replay is direct, unpaced, and never overwrites what it replays.
-    let o = bin().args(["run", "--replay"]).arg(&rec).output().unwrap();
+    let o = command().args(["run", "--replay"]).arg(&rec).output().unwrap();
     assert!(text(&o).contains("--replay runs on the direct transport"), "{}", text(&o));
-    let o = bin().args(["run", "--transport", "direct", "--replay"]).arg(&rec).arg("--out").arg(&rec).output().unwrap();
+    let o =
+        command().args(["run", "--transport", "direct", "--replay"]).arg(&rec).arg("--out").arg(&rec).output().unwrap();
     assert!(text(&o).contains("must not overwrite"), "{}", text(&o));
-    let o = bin().args(["run", "--transport", "direct", "--seed", "3", "--replay"]).arg(&rec).output().unwrap();
+    let o = command().args(["run", "--transport", "direct", "--seed", "3", "--replay"]).arg(&rec).output().unwrap();
     assert!(!o.status.success() && text(&o).contains("cannot be used with"), "{}", text(&o));
     // External vehicles need a paced ros2 run; the direct transport only replays them.
     let cfg = d.path().join("ext.toml");
     std::fs::write(&cfg, SCENARIO).unwrap();
-    let o = bin().args(["run", "--transport", "direct", "--config"]).arg(&cfg).output().unwrap();
+    let o = command().args(["run", "--transport", "direct", "--config"]).arg(&cfg).output().unwrap();
     assert!(text(&o).contains("external vehicles (ego)") && text(&o).contains("--replay DIR"), "{}", text(&o));
-    let o =
-        bin().args(["sweep", "--quiet", "--out"]).arg(d.path().join("sw")).arg("--config").arg(&cfg).output().unwrap();
+    let o = command()
+        .args(["sweep", "--quiet", "--out"])
+        .arg(d.path().join("sw"))
+        .arg("--config")
+        .arg(&cfg)
+        .output()
+        .unwrap();
     assert!(!o.status.success(), "{}", text(&o));
     // Bad external vehicles in the config.
     for (bad, want) in [
@@ -160,7 +161,7 @@ fn bad_records_and_refused_runs_name_what_is_wrong() {
     ] {
         let c = SCENARIO.replace("id = \"ego\"", bad);
         std::fs::write(&cfg, c).unwrap();
-        let o = bin().args(["config", "--check"]).arg(&cfg).output().unwrap();
+        let o = command().args(["config", "--check"]).arg(&cfg).output().unwrap();
         assert_eq!(o.status.code(), Some(2), "{bad}: {}", text(&o));
         assert!(text(&o).contains(want), "{bad}: want {want} in {}", text(&o));
     }

@@ -2,7 +2,9 @@
 //! estimate before they start, nothing-measured runs fail, interrupted runs are
 //! unbiased, outputs are whole, and the small input checks name what is wrong.
 
-use std::path::Path;
+mod common;
+
+use common::{command, write};
 use std::process::{Command, Output};
 use std::sync::Arc;
 use v2x_core::config::Config;
@@ -11,24 +13,14 @@ use v2x_core::scenario::Scenario;
 use v2x_core::time::SimTime;
 use v2x_emu::lab::output::Summary;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_v2x-emu"))
-}
-
 fn v2x(args: &[&str]) -> Output {
-    bin().args(args).output().unwrap()
+    command().args(args).output().unwrap()
 }
 
 fn stderr(o: &Output) -> String {
     let e = String::from_utf8_lossy(&o.stderr).to_string();
     assert!(!e.contains("panicked"), "no panic: {e}");
     e
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_str().unwrap().to_string()
 }
 
 #[test]
@@ -59,8 +51,11 @@ fn runs_that_cannot_fit_are_refused_with_their_estimate_before_they_start() {
     assert!(o.status.success() && out.contains("ok; a run needs about"), "{out}{}", stderr(&o));
     assert!(stderr(&o).contains("would measure nothing"), "{}", stderr(&o));
     let dir = d.path().join("dl");
-    let o =
-        bin().args(["run", "--transport", "direct", "--quiet", "--config", &dl, "--out"]).arg(&dir).output().unwrap();
+    let o = command()
+        .args(["run", "--transport", "direct", "--quiet", "--config", &dl, "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     let cdf = std::fs::read_to_string(dir.join("delay_cdf.csv")).unwrap();
     assert!(cdf.lines().count() <= 1002, "about 1 001 rows, not one per ms: {}", cdf.lines().count());
@@ -77,8 +72,13 @@ fn a_run_that_measures_nothing_fails_and_says_why() {
     ];
     for (name, args) in cases {
         let dir = d.path().join(name);
-        let o =
-            bin().args(["run", "--transport", "direct", "--quiet"]).args(args).arg("--out").arg(&dir).output().unwrap();
+        let o = command()
+            .args(["run", "--transport", "direct", "--quiet"])
+            .args(args)
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .unwrap();
         let e = stderr(&o);
         assert_eq!(o.status.code(), Some(3), "{name}: {e}");
         assert!(e.contains("nothing was measured") && e.contains("blr is null"), "{name}: {e}");
@@ -93,8 +93,11 @@ fn a_run_that_measures_nothing_fails_and_says_why() {
     // awareness BLR is null and said so.
     let aw = write(d.path(), "aw.toml", "duration_s = 3.0\n[metrics]\nawareness_range_m = 0.0001\n");
     let dir = d.path().join("aw");
-    let o =
-        bin().args(["run", "--transport", "direct", "--quiet", "--config", &aw, "--out"]).arg(&dir).output().unwrap();
+    let o = command()
+        .args(["run", "--transport", "direct", "--quiet", "--config", &aw, "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
     assert!(o.status.success() && stderr(&o).contains("no pair within the awareness range"), "{}", stderr(&o));
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
@@ -150,8 +153,11 @@ fn outputs_are_whole_and_a_bad_out_fails_before_the_run() {
     std::fs::create_dir(&dir).unwrap();
     std::fs::write(dir.join("transport.json"), "{}").unwrap();
     std::fs::write(dir.join("notes.txt"), "mine").unwrap();
-    let o =
-        bin().args(["run", "--transport", "direct", "--quiet", "--duration", "3", "--out"]).arg(&dir).output().unwrap();
+    let o = command()
+        .args(["run", "--transport", "direct", "--quiet", "--duration", "3", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
     let mut names: Vec<String> =
         std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().to_string()).collect();

@@ -4,6 +4,9 @@
 //! corrected metrics (causes adding up to the BLR, CW doubling, latency budget,
 //! awareness range, no BLR without pairs).
 
+mod common;
+
+use common::scenario;
 use std::collections::BTreeMap;
 use std::sync::Arc;
 use v2x_core::config::Config;
@@ -12,10 +15,6 @@ use v2x_core::protocol::{Downlink, FrameKind, NodeId};
 use v2x_core::scenario::Scenario;
 use v2x_core::time::{SimDuration, SimTime};
 use v2x_emu::lab::output::Summary;
-
-fn scenario(text: &str) -> Arc<Scenario> {
-    Arc::new(Scenario::new(&Config::from_toml_str(text, "test").unwrap()).unwrap())
-}
 
 fn traced(sc: Arc<Scenario>) -> DirectNetwork {
     let mut net = DirectNetwork::new(sc).trace();

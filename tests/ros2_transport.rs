@@ -5,33 +5,12 @@
 //! Every process that speaks DDS runs inside `../shared/tools/lo-netns` (a network
 //! namespace holding only loopback) unless the tests already run inside one.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use common::{bin, dds, science, summary};
+use std::path::Path;
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
-
-fn lo_netns() -> Option<PathBuf> {
-    if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
-        return None;
-    }
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/tools/lo-netns");
-    p.exists().then_some(p)
-}
-
-/// A command that speaks DDS: wrapped in lo-netns when we are not inside one.
-fn dds(program: &str) -> Command {
-    match lo_netns() {
-        Some(wrapper) => {
-            let mut c = Command::new(wrapper);
-            c.arg(program);
-            c
-        }
-        None => Command::new(program),
-    }
-}
-
-fn bin() -> &'static str {
-    env!("CARGO_BIN_EXE_v2x-emu")
-}
 
 /// A DDS domain of its own for each test, so tests running in parallel in one network
 /// namespace never see each other's traffic.
@@ -44,17 +23,6 @@ fn run(transport: &str, dir: &Path, extra: &[&str], domain_id: u16) -> Output {
     domain(&mut c, domain_id);
     c.args(["run", "--transport", transport, "--quiet", "--out"]).arg(dir).args(extra);
     c.output().unwrap()
-}
-
-fn summary(dir: &Path) -> serde_json::Value {
-    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
-}
-
-fn science(mut v: serde_json::Value) -> serde_json::Value {
-    let o = v.as_object_mut().unwrap();
-    o.remove("wall_time_s");
-    o.remove("transport");
-    v
 }
 
 fn assert_identical(args: &[&str], domain_id: u16) {

@@ -1,11 +1,9 @@
 //! `v2x-emu sweep` and `v2x-emu layout`, black box.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_v2x-emu"))
-}
+use common::command;
+use std::path::Path;
 
 const SMALL: &str = r#"
 seed = 9
@@ -17,8 +15,13 @@ variants = ["adaptive"]
 "#;
 
 fn sweep(file: &Path, out: &Path) -> String {
-    let o =
-        bin().args(["sweep", "--quiet", "--jobs", "2", "--config"]).arg(file).arg("--out").arg(out).output().unwrap();
+    let o = command()
+        .args(["sweep", "--quiet", "--jobs", "2", "--config"])
+        .arg(file)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     String::from_utf8(o.stdout).unwrap()
 }
@@ -95,7 +98,7 @@ fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
 
     // A point rerun alone with `v2x-emu run` reproduces its row.
     let alone = d.path().join("alone");
-    let o = bin()
+    let o = command()
         .args(["run", "--transport", "direct", "--quiet", "--config"])
         .arg(out.join("points/r250_v20_adaptive_s1.toml"))
         .arg("--out")
@@ -127,7 +130,7 @@ fn bad_sweep_files_are_rejected() {
     ] {
         let file = d.path().join("bad.toml");
         std::fs::write(&file, text).unwrap();
-        let o = bin()
+        let o = command()
             .args(["sweep", "--quiet", "--config"])
             .arg(&file)
             .arg("--out")
@@ -145,12 +148,12 @@ fn layout_draws_svg_and_png() {
     let d = tempfile::tempdir().unwrap();
     for ext in ["svg", "png"] {
         let p = d.path().join(format!("layout.{ext}"));
-        let o = bin().args(["layout", "--vehicles", "30", "--out"]).arg(&p).output().unwrap();
+        let o = command().args(["layout", "--vehicles", "30", "--out"]).arg(&p).output().unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         assert!(std::fs::metadata(&p).unwrap().len() > 1000);
     }
     let svg = std::fs::read_to_string(d.path().join("layout.svg")).unwrap();
     assert!(svg.contains("RSUs (4)") && svg.contains("vehicles at t = 0 (30)"));
-    let o = bin().args(["layout", "--out"]).arg(d.path().join("layout.pdf")).output().unwrap();
+    let o = command().args(["layout", "--out"]).arg(d.path().join("layout.pdf")).output().unwrap();
     assert!(!o.status.success());
 }

@@ -16,16 +16,12 @@
 //! taken over many seeds (independent configurations), with standard errors from the
 //! seed-to-seed spread, not from the number of beacons.
 
+mod common;
+
+use common::scenario;
 use std::collections::BTreeMap;
-use std::sync::Arc;
-use v2x_core::config::Config;
 use v2x_core::direct::{self, DirectNetwork};
 use v2x_core::protocol::Downlink;
-use v2x_core::scenario::Scenario;
-
-fn scenario(text: &str) -> Arc<Scenario> {
-    Arc::new(Scenario::new(&Config::from_toml_str(text, "validation").unwrap()).unwrap())
-}
 
 fn positions(ps: &[(f64, f64)]) -> String {
     ps.iter().map(|(x, y)| format!("[{x}, {y}]")).collect::<Vec<_>>().join(", ")
