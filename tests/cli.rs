@@ -140,3 +140,12 @@ fn config_subcommand_prints_a_complete_file_that_round_trips() {
         assert!(text.contains(key), "{key}");
     }
 }
+
+#[test]
+fn echo_names_the_topics_it_reads_when_given_another() {
+    let out = command().args(["echo", "/v2x/veh_0/downlink", "--count", "1", "--timeout", "1"]).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("/v2x/veh_0/downlink is none of them") && err.contains("/v2x/markers"), "{err}");
+    assert!(!err.contains("setup failed"), "not a setup failure: {err}");
+}

@@ -8,7 +8,9 @@ mod common;
 
 use common::{bin, finish, root, science, summary};
 #[cfg(feature = "security")]
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+#[cfg(feature = "security")]
+use std::process::Child;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 

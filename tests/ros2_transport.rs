@@ -242,3 +242,48 @@ fn too_low_a_descriptor_limit_fails_at_once_naming_it() {
     assert!(err.contains("the open-files limit is 300 (hard limit 300)"), "{err}");
     assert!(t0.elapsed() < Duration::from_secs(20), "failed early");
 }
+
+#[test]
+fn a_missing_first_pose_fails_at_its_own_timeout_not_the_start_timeout() {
+    // An external vehicle whose stack never publishes: the run must give up after
+    // external.first_pose_timeout_s (2 s), not after --start-timeout (30 s), and say 2 s.
+    let d = tempfile::tempdir().unwrap();
+    let cfg = d.path().join("ext.toml");
+    std::fs::write(
+        &cfg,
+        "duration_s = 5.0\n[vehicles]\ncount = 3\n[[vehicles.external]]\nid = \"ego\"\n[rsus]\ncount = 0\n[external]\nfirst_pose_timeout_s = 2.0\n",
+    )
+    .unwrap();
+    let t0 = Instant::now();
+    let cfg = cfg.to_str().unwrap();
+    let out = run("ros2", d.path(), &["--config", cfg, "--pace", "realtime", "--start-timeout", "30"], 19);
+    let wall = t0.elapsed().as_secs_f64();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(
+        err.contains("no first pose within 2 s") && err.contains("ego (on /v2x/ego/odom, nav_msgs/msg/Odometry)"),
+        "{err}"
+    );
+    assert!(wall < 15.0, "gave up after {wall:.1} s, not at the 2 s first-pose timeout");
+}
+
+#[test]
+fn echo_reads_the_rviz_markers_of_a_paced_run() {
+    if !common::inside_lo_netns("echo_reads_the_rviz_markers_of_a_paced_run") {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let args = ["run", "--vehicles", "4", "--duration", "4", "--pace", "2", "--quiet", "--out"];
+    let mut run = common::v2x_on(13, &args);
+    run.arg(d.path());
+    let run = common::spawn(run);
+    let echo = common::spawn(common::v2x_on(13, &["echo", "/v2x/markers", "--count", "2", "--timeout", "20"]));
+    let e = common::finish(echo, Duration::from_secs(40));
+    let r = common::finish(run, Duration::from_secs(40));
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let lines: Vec<serde_json::Value> =
+        String::from_utf8_lossy(&e.stdout).lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(lines.len(), 2, "{}", String::from_utf8_lossy(&e.stderr));
+    let markers = lines[1]["markers"].as_array().unwrap();
+    assert!(markers.iter().any(|m| m["ns"] == "vehicles"), "vehicle markers: {}", lines[1]);
+}

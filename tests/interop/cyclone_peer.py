@@ -23,9 +23,13 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 
+# Unicast discovery goes to 7400 + 250·domain + 10 + 2·index for every index up to
+# MaxAutoParticipantIndex: at most 119, or the probes reach the next domain's ports
+# (7400 + 250·(domain + 1) onwards) and this peer discovers, and reads, another test's
+# run there (seen: a run on domain 17 beside this peer on 16).
 CYCLONE_XML = """<CycloneDDS><Domain id="any"><General>
 <Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast>
-</General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>200</MaxAutoParticipantIndex>
+</General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>100</MaxAutoParticipantIndex>
 <Peers><Peer address="127.0.0.1"/></Peers></Discovery></Domain></CycloneDDS>"""
 os.environ.setdefault("CYCLONEDDS_URI", CYCLONE_XML)
 

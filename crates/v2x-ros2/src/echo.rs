@@ -8,21 +8,32 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use std::time::Duration;
 
-/// What `v2x-emu echo` reads: a user-facing topic and its type.
-fn echo_type(topic: &str) -> Option<&'static str> {
-    match topic {
-        "/clock" => Some("rosgraph_msgs/Clock"),
-        "/v2x/channel/stats" => Some(msgs_name::CHANNEL_STATS),
-        t if t.starts_with("/v2x/") && t.ends_with("/rx") => Some(msgs_name::RX_FRAMES),
-        t if t.starts_with("/v2x/") && t.ends_with("/state") => Some(msgs_name::NODE_STATE),
-        _ => None,
-    }
+/// The user-facing topics `echo` reads, and their types.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Topic {
+    /// `/clock`: `rosgraph_msgs/msg/Clock`.
+    Clock,
+    /// `/v2x/channel/stats`: `v2x_msgs/msg/ChannelStats`.
+    Stats,
+    /// `/v2x/<node>/rx`: `v2x_msgs/msg/RxFrames`.
+    Rx,
+    /// `/v2x/<node>/state`: `v2x_msgs/msg/NodeState`.
+    State,
+    /// `/v2x/markers`: `visualization_msgs/msg/MarkerArray` (paced runs).
+    Markers,
 }
 
-mod msgs_name {
-    pub(super) const CHANNEL_STATS: &str = "v2x_msgs/ChannelStats";
-    pub(super) const RX_FRAMES: &str = "v2x_msgs/RxFrames";
-    pub(super) const NODE_STATE: &str = "v2x_msgs/NodeState";
+impl Topic {
+    fn of(name: &str) -> Option<Topic> {
+        match name {
+            "/clock" => Some(Topic::Clock),
+            "/v2x/channel/stats" => Some(Topic::Stats),
+            "/v2x/markers" => Some(Topic::Markers),
+            t if t.starts_with("/v2x/") && t.ends_with("/rx") => Some(Topic::Rx),
+            t if t.starts_with("/v2x/") && t.ends_with("/state") => Some(Topic::State),
+            _ => None,
+        }
+    }
 }
 
 /// `v2x-emu echo`: subscribe a user-facing topic (`/clock`, `/v2x/<node>/rx`,
@@ -40,11 +51,7 @@ pub fn echo(
 ) -> Result<u64, Ros2Error> {
     use futures::StreamExt;
     use ros2_client::qos::{Durability, History};
-    let ty = echo_type(topic).ok_or_else(|| {
-        Ros2Error::Setup(format!(
-            "topic {topic}: echo reads /clock, /v2x/<node>/rx, /v2x/<node>/state and /v2x/channel/stats"
-        ))
-    })?;
+    let ty = Topic::of(topic).ok_or_else(|| Ros2Error::EchoTopic(topic.to_string()))?;
     runtime()?.block_on(async {
         let ctx = dds::context(domain_id, discovery).map_err(setup("DDS participant"))?;
         let mut node = dds::lean_node(&ctx, &format!("echo_{}", std::process::id())).map_err(setup("echo node"))?;
@@ -53,8 +60,11 @@ pub fn echo(
             .durability(Durability::Volatile)
             .history(History::KeepLast { depth: 100 });
         let t = match ty {
-            "rosgraph_msgs/Clock" => dds::clock_topic(&node),
-            _ => dds::topic(&node, topic, ty.trim_start_matches("v2x_msgs/"), &qos),
+            Topic::Clock => dds::clock_topic(&node),
+            Topic::Markers => dds::markers_topic(&node),
+            Topic::Stats => dds::topic(&node, topic, v2x_msgs::ChannelStats::NAME, &qos),
+            Topic::Rx => dds::topic(&node, topic, v2x_msgs::RxFrames::NAME, &qos),
+            Topic::State => dds::topic(&node, topic, v2x_msgs::NodeState::NAME, &qos),
         }
         .map_err(|e| Ros2Error::Setup(format!("topic {topic}: {e}")))?;
         let deadline = tokio::time::Instant::now() + timeout;
@@ -82,10 +92,11 @@ pub fn echo(
             }};
         }
         match ty {
-            "rosgraph_msgs/Clock" => drain!(v2x_msgs::Clock),
-            msgs_name::CHANNEL_STATS => drain!(v2x_msgs::ChannelStats),
-            msgs_name::RX_FRAMES => drain!(v2x_msgs::RxFrames),
-            _ => drain!(v2x_msgs::NodeState),
+            Topic::Clock => drain!(v2x_msgs::Clock),
+            Topic::Stats => drain!(v2x_msgs::ChannelStats),
+            Topic::Rx => drain!(v2x_msgs::RxFrames),
+            Topic::State => drain!(v2x_msgs::NodeState),
+            Topic::Markers => drain!(v2x_msgs::MarkerArray),
         }
         Ok(n)
     })

@@ -12,6 +12,9 @@ pub enum Ros2Error {
     /// DDS or ros2-client refused to create an entity.
     #[error("ROS 2 setup failed: {0}")]
     Setup(String),
+    /// `echo` was given a topic it does not read.
+    #[error("echo reads the user-facing topics /clock, /v2x/<node>/rx, /v2x/<node>/state, /v2x/channel/stats and /v2x/markers; {0} is none of them")]
+    EchoTopic(String),
     /// Nodes never announced themselves.
     #[error("run {run_id}: nodes did not announce themselves within {timeout_s} s: {missing}")]
     Startup {

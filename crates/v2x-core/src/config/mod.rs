@@ -304,6 +304,25 @@ mod tests {
     }
 
     #[test]
+    fn pose_types_are_read_in_both_spellings_and_written_short() {
+        for (ty, want) in [
+            ("nav_msgs/Odometry", PoseType::Odometry),
+            ("nav_msgs/msg/Odometry", PoseType::Odometry),
+            ("geometry_msgs/PoseStamped", PoseType::PoseStamped),
+            ("geometry_msgs/msg/PoseStamped", PoseType::PoseStamped),
+        ] {
+            let text = format!("[[vehicles.external]]\nid = \"ego\"\npose_type = \"{ty}\"\n");
+            let c = Config::from_toml_str(&text, "t").unwrap();
+            assert_eq!(c.vehicles.external[0].pose_type, want, "{ty}");
+            let back = toml::to_string(&c).unwrap();
+            assert!(!back.contains("/msg/"), "written in the short form: {back}");
+        }
+        assert!(
+            Config::from_toml_str("[[vehicles.external]]\nid = \"e\"\npose_type = \"nav_msgs/Pose\"\n", "t").is_err()
+        );
+    }
+
+    #[test]
     fn unknown_key_is_named() {
         let e = Config::from_toml_str("[mac]\nslot_uss = 3\n", "t").unwrap_err().to_string();
         assert!(e.contains("slot_uss"), "{e}");

@@ -159,15 +159,17 @@ impl VehicleConfig {
 /// Upper bound of a frame's size on air [bytes].
 pub const MAX_AIR_BYTES: u32 = 65_535;
 
-/// The message type of an external vehicle's pose topic.
+/// The message type of an external vehicle's pose topic: `nav_msgs/Odometry` or
+/// `geometry_msgs/PoseStamped`, also as ROS 2 prints them (`nav_msgs/msg/Odometry`);
+/// written back in the short form.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum PoseType {
     /// `nav_msgs/msg/Odometry` (Autoware's `/localization/kinematic_state`, Nav2's
     /// `/odom`): pose and twist.
-    #[serde(rename = "nav_msgs/Odometry")]
+    #[serde(rename = "nav_msgs/Odometry", alias = "nav_msgs/msg/Odometry")]
     Odometry,
     /// `geometry_msgs/msg/PoseStamped`: the velocity is taken from successive poses.
-    #[serde(rename = "geometry_msgs/PoseStamped")]
+    #[serde(rename = "geometry_msgs/PoseStamped", alias = "geometry_msgs/msg/PoseStamped")]
     PoseStamped,
 }
 

@@ -3,10 +3,11 @@
 //! retransmissions, an external stack's payloads, LTE-V2X SPS, and its beacon-rate
 //! policy.
 
-use crate::config::{GameClock, RateChange};
+use crate::config::{GameClock, RateChange, RatePolicyName};
 use crate::mac::csma::{doubled_cw, DensityEstimator};
 use crate::mac::sps::SpsMac;
 use crate::mobility::{Kinematics, Manhattan};
+use crate::policy::dcc::{Limeric, ReactiveDcc};
 use crate::policy::RatePolicy;
 use crate::protocol::{
     Downlink, ExternalInput, Frame, FrameKind, NodeId, NodeMachine, NodeState, Payload, Reactivity, Ready, SpsGrant,
@@ -97,6 +98,40 @@ pub struct Vehicle {
     sps_pending: Option<(u64, SpsGrant)>,
 }
 
+/// The rate policy of the scenario's vehicles.
+fn rate_policy(sc: &Scenario) -> RatePolicy {
+    let d = &sc.dcc;
+    match sc.rate_policy {
+        RatePolicyName::Game => RatePolicy::Game(sc.rate_game.clone()),
+        RatePolicyName::Fixed => RatePolicy::Fixed,
+        RatePolicyName::DccReactive => {
+            RatePolicy::Reactive(Box::new(ReactiveDcc::new(&d.reactive, d.min_rate_hz, d.max_rate_hz)))
+        }
+        RatePolicyName::DccAdaptive => {
+            RatePolicy::Adaptive(Box::new(Limeric::new(&d.adaptive, sc.phy.airtime, d.min_rate_hz, d.max_rate_hz)))
+        }
+    }
+}
+
+/// The rate a policy starts at [Hz].
+fn initial_rate_hz(p: &RatePolicy, sc: &Scenario) -> f64 {
+    match p {
+        RatePolicy::Game(_) | RatePolicy::Fixed => sc.initial_rate_hz,
+        RatePolicy::Reactive(r) => r.rate_hz(),
+        RatePolicy::Adaptive(l) => l.rate_hz(),
+    }
+}
+
+/// The interval between a policy's updates and where each update puts the next beacon.
+fn rate_clock(p: &RatePolicy, sc: &Scenario) -> Option<(SimDuration, RateChange)> {
+    match p {
+        RatePolicy::Game(_) => Some((sc.rate_interval, sc.on_rate_change)),
+        RatePolicy::Fixed => None,
+        RatePolicy::Reactive(_) => Some((sc.dcc_cbr_interval, sc.dcc_on_rate_change)),
+        RatePolicy::Adaptive(_) => Some((sc.dcc_adaptive_interval, sc.dcc_on_rate_change)),
+    }
+}
+
 fn interval(rate_hz: f64) -> SimDuration {
     SimDuration::from_secs_f64(1.0 / rate_hz)
 }
@@ -119,8 +154,8 @@ impl Vehicle {
                 (Motion::Manhattan(Box::new(m)), k)
             }
         };
-        let policy = RatePolicy::new(&sc);
-        let rate_hz = policy.initial_rate_hz(&sc);
+        let policy = rate_policy(&sc);
+        let rate_hz = initial_rate_hz(&policy, &sc);
         Vehicle {
             id,
             motion,
@@ -444,7 +479,7 @@ impl NodeMachine for Vehicle {
         let offset = self.rng.random::<f64>() * interval(self.rate_hz).as_secs_f64();
         self.next_gen = now + SimDuration::from_secs_f64(offset);
         self.next_state = now;
-        self.next_rate_update = match (&self.policy, self.policy.clock(&self.sc)) {
+        self.next_rate_update = match (&self.policy, rate_clock(&self.policy, &self.sc)) {
             (RatePolicy::Game(_), Some((interval, _))) => Some(match self.sc.game_clock {
                 // Games at phase + k·interval, k >= 1: the first has a full N_est window.
                 GameClock::PerVehicle => {
@@ -522,7 +557,7 @@ impl NodeMachine for Vehicle {
                 let n = self.density.count(now);
                 let old = self.rate_hz;
                 let new = self.policy.update(n, old);
-                let Some((every, rule)) = self.policy.clock(&self.sc) else { break };
+                let Some((every, rule)) = rate_clock(&self.policy, &self.sc) else { break };
                 if new != old {
                     self.rate_hz = new;
                     if let Some(sps) = self.sps.as_mut() {

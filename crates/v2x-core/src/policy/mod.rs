@@ -6,14 +6,12 @@ pub mod dcc;
 pub mod game;
 pub mod power;
 
-use crate::config::{RateChange, RatePolicyName};
-use crate::scenario::Scenario;
-use crate::time::SimDuration;
 use dcc::{Limeric, ReactiveDcc};
 use game::PaperRateGame;
 
 /// A vehicle's beacon-rate policy as it runs: the paper's game, a fixed rate, or ETSI
-/// DCC (reactive or adaptive), chosen by the scenario's `rate_policy`.
+/// DCC (reactive or adaptive), chosen by the scenario's `rate_policy` (the vehicle
+/// builds it, and runs it on the clock the scenario gives each policy).
 #[derive(Debug, Clone)]
 pub enum RatePolicy {
     /// The paper's game (Algorithm 1).
@@ -27,40 +25,6 @@ pub enum RatePolicy {
 }
 
 impl RatePolicy {
-    /// The policy of the scenario's vehicles.
-    pub fn new(sc: &Scenario) -> RatePolicy {
-        let d = &sc.dcc;
-        match sc.rate_policy {
-            RatePolicyName::Game => RatePolicy::Game(sc.rate_game.clone()),
-            RatePolicyName::Fixed => RatePolicy::Fixed,
-            RatePolicyName::DccReactive => {
-                RatePolicy::Reactive(Box::new(ReactiveDcc::new(&d.reactive, d.min_rate_hz, d.max_rate_hz)))
-            }
-            RatePolicyName::DccAdaptive => {
-                RatePolicy::Adaptive(Box::new(Limeric::new(&d.adaptive, sc.phy.airtime, d.min_rate_hz, d.max_rate_hz)))
-            }
-        }
-    }
-
-    /// The rate at the start [Hz].
-    pub fn initial_rate_hz(&self, sc: &Scenario) -> f64 {
-        match self {
-            RatePolicy::Game(_) | RatePolicy::Fixed => sc.initial_rate_hz,
-            RatePolicy::Reactive(r) => r.rate_hz(),
-            RatePolicy::Adaptive(l) => l.rate_hz(),
-        }
-    }
-
-    /// The interval between updates and where each update puts the next beacon.
-    pub fn clock(&self, sc: &Scenario) -> Option<(SimDuration, RateChange)> {
-        match self {
-            RatePolicy::Game(_) => Some((sc.rate_interval, sc.on_rate_change)),
-            RatePolicy::Fixed => None,
-            RatePolicy::Reactive(_) => Some((sc.dcc_cbr_interval, sc.dcc_on_rate_change)),
-            RatePolicy::Adaptive(_) => Some((sc.dcc_adaptive_interval, sc.dcc_on_rate_change)),
-        }
-    }
-
     /// A CBR measurement of the vehicle's radio (DCC policies only use it).
     pub fn observe_cbr(&mut self, cbr: f64) {
         match self {

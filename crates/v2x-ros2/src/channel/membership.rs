@@ -17,9 +17,10 @@ use v2x_core::protocol::NodeId;
 use v2x_msgs as msgs;
 
 impl ChannelSide {
-    /// Wait until every node of the scenario is bound and its process beats. An
-    /// external vehicle announces itself once its first pose is there: it may take up
-    /// to `external.first_pose_timeout_s`.
+    /// Wait until every node of the scenario is bound and its process beats. Emulated
+    /// nodes have `--start-timeout`; an external vehicle announces itself once its first
+    /// pose is there and has `external.first_pose_timeout_s` for it, whichever is the
+    /// shorter: the run fails when the first of the two expires with nodes missing.
     pub(super) async fn await_members(
         &mut self,
         up_stream: &mut UplinkStream<'_>,
@@ -28,28 +29,31 @@ impl ChannelSide {
         stats: &mut TransportStats,
     ) -> Result<(), Ros2Error> {
         let n = self.sc.nodes();
-        let externals = self.sc.vehicles > self.sc.emulated;
+        let t0 = Instant::now();
         let first_pose = Duration::from_secs_f64(self.sc.external.first_pose_timeout_s);
-        let wait = if externals { self.opts.start_timeout.max(first_pose) } else { self.opts.start_timeout };
-        let deadline = Instant::now() + wait;
+        let (emulated_by, external_by) = (t0 + self.opts.start_timeout, t0 + first_pose);
         loop {
             let missing: Vec<NodeId> =
                 (0..n).filter(|&i| self.peers[i as usize].gid.is_none() || !self.node_alive(live, i)).collect();
             if missing.is_empty() {
                 return Ok(());
             }
-            let left = deadline.saturating_duration_since(Instant::now());
-            if left.is_zero() || stop.load(Ordering::Relaxed) {
-                if missing.iter().all(|&i| self.sc.is_external(i)) && !stop.load(Ordering::Relaxed) {
-                    return Err(self.no_first_pose(&missing));
-                }
+            let now = Instant::now();
+            let stopped = stop.load(Ordering::Relaxed);
+            let externals: Vec<NodeId> = missing.iter().copied().filter(|&i| self.sc.is_external(i)).collect();
+            if !stopped && !externals.is_empty() && now >= external_by {
+                return Err(self.no_first_pose(&externals));
+            }
+            if stopped || (externals.len() < missing.len() && now >= emulated_by) {
                 return Err(Ros2Error::Startup {
                     run_id: self.run_id.clone(),
                     missing: wire::name_list(&self.sc, missing),
-                    timeout_s: wait.as_secs_f64(),
+                    timeout_s: now.duration_since(t0).as_secs_f64().min(self.opts.start_timeout.as_secs_f64()),
                 });
             }
-            match tokio::time::timeout(left.min(Duration::from_millis(100)), up_stream.next()).await {
+            let next = if externals.is_empty() { emulated_by } else { emulated_by.min(external_by) };
+            let left = next.saturating_duration_since(now).min(Duration::from_millis(100));
+            match tokio::time::timeout(left, up_stream.next()).await {
                 Ok(Some(Ok((m, info)))) => self.hello(&m, info.publisher_gid(), false, stats).await,
                 Ok(Some(Err(_))) => stats.malformed += 1,
                 Ok(None) => return Ok(()),
