@@ -8,7 +8,7 @@ emulator's simulated time (use_sim_time: /clock): the path is a function of it.
 
     # terminal 1: the emulator with one external vehicle `ego` (config/external-demo.toml)
     v2x-emu run --config config/external-demo.toml --pace realtime --out out/hil
-    # terminal 2: this stack (after `source <ws>/install/setup.sh`, see README)
+    # terminal 2: this stack (after `source <ws>/install/setup.sh`, see docs/external.md)
     python3 examples/external_vehicle.py --id ego --topic /localization/kinematic_state
 
 The pose is published on a wall-clock timer (the emulator waits for the first pose

@@ -147,7 +147,7 @@ pub(crate) struct Ros2Args {
     /// ros2: run the channel, the nodes and the DDS threads on one CPU: `auto` (the
     /// default) pins `run` (the whole network in one process) to the CPU it starts on
     /// and leaves `channel` unpinned; `off`; or a CPU number. One CPU is faster than
-    /// two for the DDS round trips (README, "Scale").
+    /// two for the DDS round trips (docs/performance.md).
     #[arg(long, default_value = "auto")]
     pub(crate) pin_cpu: String,
 }
@@ -223,12 +223,12 @@ pub(crate) fn discovery_from(arg: Option<DiscoveryArg>, env: Discovery) -> Disco
 #[derive(Args)]
 pub(crate) struct SurfaceArgs {
     /// Record the user-facing topics as a rosbag2 folder (MCAP + metadata.yaml) in DIR,
-    /// default OUT/bag (README, "Recordings").
+    /// default OUT/bag (docs/recording.md).
     #[arg(long, value_name = "DIR", num_args = 0..=1)]
     pub(crate) record: Option<Option<PathBuf>>,
     /// Serve the run live over the Foxglove WebSocket protocol on ADDR (default
     /// 127.0.0.1:8765, this host only): the user-facing topics and a 3D scene; best with
-    /// --pace realtime (README, "Live view").
+    /// --pace realtime (docs/recording.md).
     #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = v2x_record::live::DEFAULT_ADDR)]
     pub(crate) foxglove: Option<String>,
 }

@@ -23,7 +23,7 @@ pub(crate) struct RunArgs {
     pub(crate) transport: TransportArg,
     /// Threads that evaluate each frame's links (scenarios of 384 nodes or more; the
     /// results are identical for any count). 1 by default: on 2 cores, waking a pool
-    /// for every frame costs more than it saves (README, "Scale")
+    /// for every frame costs more than it saves (docs/performance.md)
     #[arg(long, default_value_t = 1)]
     pub(crate) link_threads: usize,
     #[command(flatten)]

@@ -32,6 +32,8 @@ pub struct DirectNetwork {
     pub log: Option<Vec<(NodeId, Downlink)>>,
     /// Recorded external inputs still to apply, per node, in order.
     inputs: Vec<VecDeque<(SimTime, ExternalInput)>>,
+    /// The deliveries of the node being stepped (its memory reused from step to step).
+    deliveries: Vec<Downlink>,
     /// Consumers of the user-facing stream (none by default).
     pub sinks: Sinks,
 }
@@ -55,6 +57,7 @@ impl DirectNetwork {
             downlinks: 0,
             log: None,
             inputs: vec![VecDeque::new(); n],
+            deliveries: Vec::new(),
             sinks: Sinks::default(),
         };
         for (id, t, input) in recorded {
@@ -83,10 +86,10 @@ impl DirectNetwork {
 
     /// Step every node of `round` with its deliveries.
     fn play(&mut self, round: &Round, kind: StepKind) {
-        for (t, id) in round.steps().collect::<Vec<_>>() {
-            let (_, deliveries) = self.coord.take_deliveries(id);
+        for (t, id) in round.steps() {
+            self.coord.swap_deliveries(id, &mut self.deliveries);
             let queue = &mut self.inputs[id as usize];
-            let answer = step_node(&mut self.nodes[id as usize], kind, t, deliveries, |node, _, at| {
+            let answer = step_node(&mut self.nodes[id as usize], kind, t, self.deliveries.drain(..), |node, _, at| {
                 // Recorded inputs take effect at their instant, before the node acts.
                 while queue.front().is_some_and(|(when, _)| *when <= at) {
                     let Some((_, input)) = queue.pop_front() else { break };

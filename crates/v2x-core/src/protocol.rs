@@ -1,6 +1,6 @@
 //! The node/channel protocol: what a vehicle or RSU and the channel exchange.
 //!
-//! The semantics are binding for every transport (the README's "time protocol"):
+//! The semantics are binding for every transport (docs/protocol.md):
 //!
 //! * Time belongs to the channel. At each instant `t` the channel first processes its
 //!   own events at `t` (frame ends, then every transmission whose backoff expires at

@@ -35,6 +35,8 @@ use v2x_msgs as msgs;
 use v2x_msgs::cdr::to_bytes as cdr_bytes;
 use v2x_msgs::typedesc;
 
+use crate::order::TimeOrder;
+
 /// The MCAP file's name inside the recording folder.
 pub const MCAP_FILE: &str = "v2x_0.mcap";
 /// The rosbag2 metadata file's name.
@@ -79,7 +81,7 @@ pub struct BagWriter {
     state: Vec<usize>,
     /// Per external vehicle (by node id − emulated): its tx and pose topics.
     ext: Vec<(usize, usize)>,
-    pending: BTreeMap<PendingKey, (usize, Vec<u8>)>,
+    pending: TimeOrder<PendingKey, (usize, Vec<u8>)>,
     pending_bytes: usize,
     arrivals: u64,
     /// Per node: the earliest instant of a state sample it has not reported yet.
@@ -161,7 +163,7 @@ impl BagWriter {
             rx: Vec::with_capacity(n),
             state: Vec::with_capacity(n),
             ext: Vec::new(),
-            pending: BTreeMap::new(),
+            pending: TimeOrder::new(),
             pending_bytes: 0,
             arrivals: 0,
             next_state: vec![SimTime::ZERO; n],
@@ -234,7 +236,7 @@ impl BagWriter {
         }
         self.arrivals += 1;
         self.pending_bytes += bytes.len();
-        self.pending.insert((t.as_nanos(), class, node, self.arrivals), (topic, bytes));
+        self.pending.push((t.as_nanos(), class, node, self.arrivals), (topic, bytes));
     }
 
     fn write(&mut self, t_ns: u64, topic: usize, bytes: &[u8]) {
@@ -265,14 +267,11 @@ impl BagWriter {
             let c = self.next_clock;
             let bytes = cdr_bytes(&msgs::Clock { clock: c.into() });
             self.pending_bytes += bytes.len();
-            self.pending.insert((c.as_nanos(), Class::Clock, 0, 0), (self.clock, bytes));
+            self.pending.push((c.as_nanos(), Class::Clock, 0, 0), (self.clock, bytes));
             self.next_clock = c + CLOCK_PERIOD;
         }
-        while let Some(entry) = self.pending.first_entry() {
-            if entry.key().0 >= limit.as_nanos() {
-                break;
-            }
-            let ((t_ns, ..), (topic, bytes)) = entry.remove_entry();
+        let limit_ns = limit.as_nanos();
+        while let Some(((t_ns, ..), (topic, bytes))) = self.pending.pop_if(|k| k.0 < limit_ns) {
             self.pending_bytes -= bytes.len();
             self.write(t_ns, topic, &bytes);
         }

@@ -13,3 +13,4 @@ pub mod bag;
 pub mod files;
 pub mod inputs;
 pub mod live;
+mod order;

@@ -75,7 +75,7 @@ pub struct Ros2Options {
     /// Run the channel, the nodes and the DDS threads on this one CPU (the process's
     /// threads started by the run inherit it; the caller's mask is restored after).
     /// Measured: every DDS round trip hands a message between threads 4 times, and
-    /// wake-ups across CPUs cost more than sharing one (README, "Scale").
+    /// wake-ups across CPUs cost more than sharing one (docs/performance.md).
     pub pin_cpu: Option<usize>,
 }
 

@@ -4,7 +4,7 @@
 use super::*;
 use anyhow::Result;
 
-/// What one `bench` run measured of the targets of issue 11 (README, "Scale").
+/// What one `bench` run measured of the targets of issue 11 (docs/performance.md).
 #[derive(Default)]
 pub(crate) struct Measured {
     /// 80 vehicles, 250 m: (wall [s], arithmetic floor [s]).

@@ -3,7 +3,7 @@
 //! A TOML file is read into [`Config`] (unknown keys and wrong types are rejected by
 //! serde, with the key's path), then [`Config::validate`] checks every range and names
 //! the field and its allowed range. Defaults are the paper's Table I; where the paper
-//! is silent the default is a decision documented in `README.md` ("Model decisions").
+//! is silent the default is a decision documented in `docs/model.md`.
 //!
 //! Each section lives in its own module with its fields, its defaults (and why they are
 //! what they are) and its checks; [`Config::validate`] runs the checks in a fixed order

@@ -9,7 +9,7 @@
 //!    theirs is due, one of their transmissions ended and they act on its end, or they
 //!    react to a frame they decoded), and, with lookahead, later instants that can be
 //!    stepped in the same round trip;
-//! 3. steps each node of the round with what [`Coordinator::take_deliveries`] gives it
+//! 3. steps each node of the round with what [`Coordinator::swap_deliveries`] gives it
 //!    (in one thread on the direct transport, as DDS messages on ros2; the node side is
 //!    [`node::step_node`]), and hands each answer to [`Coordinator::answer`];
 //! 4. calls [`Coordinator::finish_round`], which applies the answers to the engine in
@@ -458,13 +458,17 @@ impl Coordinator {
         ahead
     }
 
-    /// The deliveries node `id` is owed for its step, in delivery order, with the
-    /// delivery index of the first (the indices run on without gaps).
-    pub fn take_deliveries(&mut self, id: NodeId) -> (u64, Vec<Downlink>) {
-        let Some(s) = self.slots.get_mut(id as usize) else { return (0, Vec::new()) };
+    /// Move the deliveries node `id` is owed for its step into `buf` (emptied first), in
+    /// delivery order; the node's mailbox keeps `buf`'s memory for its next deliveries,
+    /// so a step allocates nothing. Returns the delivery index of the first (the indices
+    /// run on without gaps).
+    pub fn swap_deliveries(&mut self, id: NodeId, buf: &mut Vec<Downlink>) -> u64 {
+        buf.clear();
+        let Some(s) = self.slots.get_mut(id as usize) else { return 0 };
         s.rx_waiting = 0;
         let first = s.next_index - s.mailbox.len() as u64;
-        (first, std::mem::take(&mut s.mailbox))
+        std::mem::swap(&mut s.mailbox, buf);
+        first
     }
 
     /// The deliveries node `id` is owed, without taking them (to show them to a

@@ -96,6 +96,8 @@ pub(super) struct ChannelSide {
     /// Consumers of the user-facing stream.
     sinks: Sinks,
     ends: Endpoints,
+    /// The deliveries of the step message being built (its memory reused).
+    deliveries: Vec<v2x_core::protocol::Downlink>,
 }
 
 impl ChannelSide {
@@ -120,7 +122,16 @@ impl ChannelSide {
             })
             .collect();
         let listeners = RxListeners::new(peers.iter().map(|p| p.name.clone()));
-        Ok(ChannelSide { sc, run_id, opts: opts.clone(), peers, listeners, sinks: Sinks::default(), ends })
+        Ok(ChannelSide {
+            sc,
+            run_id,
+            opts: opts.clone(),
+            peers,
+            listeners,
+            sinks: Sinks::default(),
+            ends,
+            deliveries: Vec::new(),
+        })
     }
 
     /// Feed the run's user-facing stream to `sinks` (a recording, a live view).
@@ -415,8 +426,8 @@ impl ChannelSide {
         if k != kind::START {
             p.seq += 1;
         }
-        let (first, deliveries) = coord.take_deliveries(id);
-        let m = wire::step_message(&self.run_id, id, p.seq, k, t, first, &deliveries);
+        let first = coord.swap_deliveries(id, &mut self.deliveries);
+        let m = wire::step_message(&self.run_id, id, p.seq, k, t, first, &self.deliveries);
         p.last_downlink = Some(m.clone());
         m
     }
