@@ -10,8 +10,17 @@ use v2x_core::protocol::{Downlink, NodeId};
 
 /// Every downlink in engine order, the summary's numbers, and the coordinator's counts.
 fn run(text: &str, lookahead: bool) -> (Vec<(NodeId, Downlink)>, String, v2x_core::step::StepStats) {
+    run_as(text, lookahead, false)
+}
+
+/// `run`, with the direct transport's extra steps of full mailboxes or without them.
+fn run_as(text: &str, lookahead: bool, flush: bool) -> (Vec<(NodeId, Downlink)>, String, v2x_core::step::StepStats) {
     let sc = scenario(text);
     let mut net = DirectNetwork::new(sc).trace();
+    if !flush {
+        // Only the steps the protocol requires, as a networked run takes them.
+        net = net.without_flush();
+    }
     if lookahead {
         net = net.with_lookahead();
     }
@@ -72,4 +81,25 @@ fn vehicles_are_stepped_at_their_timers_not_at_every_reception() {
     assert!(decoded > 40 * frames, "{decoded} receptions of {frames} frames");
     assert!(stats.steps < decoded / 10, "{} steps for {decoded} receptions", stats.steps);
     assert_eq!(stats.answers, stats.steps + 84, "every step answered, and the end of the run for every node");
+}
+
+#[test]
+fn extra_steps_of_full_mailboxes_change_nothing() {
+    // The direct transport also steps a node whose mailbox holds FLUSH_AT deliveries
+    // (a short mailbox stays in the cache): a node may be stepped at any instant.
+    for (what, text) in [
+        ("paper, 250 m", "duration_s = 4.0\nseed = 3\n"),
+        (
+            "paper, 500 m, 150 vehicles",
+            "duration_s = 3.0\nseed = 8\n[vehicles]\ncount = 150\n[area]\nradius_m = 500.0\n",
+        ),
+        ("reactive DCC", "duration_s = 4.0\nseed = 5\nrate_policy = \"dcc-reactive\"\n"),
+    ] {
+        let (exact, exact_numbers, exact_stats) = run_as(text, false, false);
+        let (flushed, flushed_numbers, flushed_stats) = run_as(text, false, true);
+        assert!(flushed_stats.steps_flush > 0, "{what}: some mailboxes were flushed");
+        assert_eq!(exact_stats.steps_flush, 0, "{what}");
+        assert!(exact == flushed, "{what}: the downlinks differ with extra steps");
+        assert_eq!(exact_numbers, flushed_numbers, "{what}: the metrics differ with extra steps");
+    }
 }

@@ -38,6 +38,10 @@ pub struct DirectNetwork {
     pub sinks: Sinks,
 }
 
+/// The direct transport steps a node once this many deliveries wait for it (a short
+/// mailbox stays in the cache; the results do not depend on it).
+pub const FLUSH_AT: usize = 16;
+
 impl DirectNetwork {
     /// Build every node of the scenario and start them at time zero.
     pub fn new(sc: Arc<Scenario>) -> DirectNetwork {
@@ -60,6 +64,7 @@ impl DirectNetwork {
             deliveries: Vec::new(),
             sinks: Sinks::default(),
         };
+        net.coord.set_flush(Some(FLUSH_AT));
         for (id, t, input) in recorded {
             if let Some(q) = net.inputs.get_mut(id as usize) {
                 q.push_back((t, input));
@@ -76,6 +81,14 @@ impl DirectNetwork {
     /// coordinator's counters then show the round trips a networked run needs).
     pub fn with_lookahead(mut self) -> DirectNetwork {
         self.coord.set_lookahead(true);
+        self
+    }
+
+    /// Step a node only when the protocol requires it (no extra steps of full
+    /// mailboxes): the coordinator's counters are then those of a networked run
+    /// without lookahead. The results are the same.
+    pub fn without_flush(mut self) -> DirectNetwork {
+        self.coord.set_flush(None);
         self
     }
 

@@ -18,7 +18,8 @@
 //!   order, at its next step, and its passive timers (state samples, the power game)
 //!   may run late, just before that step, after the deliveries up to their instant.
 //!   Machines act on the instants carried by the deliveries, so late delivery gives
-//!   the same results; the direct transport simply steps every node at every instant.
+//!   the same results. A transport may step a node at any other instant too (the
+//!   direct transport does when a node's mailbox fills: [`crate::step::Coordinator::set_flush`]).
 
 use crate::mobility::Kinematics;
 use crate::time::{SimDuration, SimTime};

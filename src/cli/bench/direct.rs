@@ -20,11 +20,14 @@ pub(super) fn run(a: &BenchArgs, m: &mut Measured) -> Result<()> {
     systems(a)
 }
 
-/// The round trips of a run with the coordinator's lookahead.
-fn lookahead_round_trips(sc: &Arc<Scenario>) -> u64 {
+/// The protocol's counts from a run with the coordinator's lookahead (which steps only
+/// the nodes the protocol requires, as ros2 does): answer instants, the upper bound's
+/// groups, round trips.
+fn protocol_counts(sc: &Arc<Scenario>) -> (u64, u64, u64) {
     let mut net = direct::DirectNetwork::new(sc.clone()).with_lookahead();
     net.run_until_end(|_| true);
-    net.step_stats().round_trips
+    let st = net.step_stats();
+    (st.answer_instants, st.bound_groups, st.round_trips)
 }
 
 /// The standard cases, single thread, against the arithmetic floor.
@@ -63,11 +66,14 @@ fn cases(a: &BenchArgs, m: &mut Measured) -> Result<()> {
         }
         let (best, net) = best_direct_run(&sc, a.repeat);
         let frames = net.channel.metrics.frames.transmitted;
-        let st = net.step_stats();
-        // The round trips of the ros2 transport's lookahead: one more run, where cheap.
-        let round_trips =
-            if best < LOOKAHEAD_RUN_MAX_S { lookahead_round_trips(&sc).to_string() } else { "-".to_string() };
-        let rounds = (st.answer_instants, st.bound_groups, round_trips);
+        // What the ros2 transport needs: one more run, where cheap (the timed run also
+        // steps nodes whose mailbox is full, which the protocol does not require).
+        let rounds = if best < LOOKAHEAD_RUN_MAX_S {
+            let (a, b, c) = protocol_counts(&sc);
+            (a.to_string(), b.to_string(), c.to_string())
+        } else {
+            ("-".to_string(), "-".to_string(), "-".to_string())
+        };
         let links = frames as f64 * (f64::from(sc.nodes()) - 1.0);
         let floor = link_floor_s(&sc, links);
         println!(
@@ -94,7 +100,7 @@ fn cases(a: &BenchArgs, m: &mut Measured) -> Result<()> {
         }
     }
     println!("floor_s: the link arithmetic alone for the same links (distance, the link's draws, path loss and gain) in one thread; x_floor = wall_s / floor_s; rss_mb: the bench process's peak so far");
-    println!("answers: instants at which a node must answer (the ros2 round trips without lookahead, as the step coordinator decides them); la_bound: those instants grouped while no channel event happens (an upper bound of what a lookahead saves); round_trips: with the coordinator's lookahead, what ros2 at --pace max needs (one more run, cases under {LOOKAHEAD_RUN_MAX_S} s only)");
+    println!("answers: instants at which a node must answer (the ros2 round trips without lookahead, as the step coordinator decides them); la_bound: those instants grouped while no channel event happens (an upper bound of what a lookahead saves); round_trips: with the coordinator's lookahead, what ros2 at --pace max needs (all three from one more run that steps only what the protocol requires, cases under {LOOKAHEAD_RUN_MAX_S} s only)");
     Ok(())
 }
 

@@ -144,6 +144,10 @@ pub struct StepStats {
     pub held_instants: u64,
     /// Answers applied.
     pub answers: u64,
+    /// Extra steps of nodes whose mailbox reached the flush bound (the direct
+    /// transport); not in `steps`, `round_trips` or `answer_instants`, which count what
+    /// the protocol requires.
+    pub steps_flush: u64,
 }
 
 /// What the coordinator knows of one node: its answer's promises and its mailbox.
@@ -219,6 +223,8 @@ pub struct Coordinator {
     end: SimTime,
     /// An upper-bound group is open (no channel event since its first instant).
     group_open: bool,
+    /// Step a node whose mailbox holds this many deliveries (without lookahead).
+    flush_at: Option<usize>,
     stats: StepStats,
 }
 
@@ -233,8 +239,20 @@ impl Coordinator {
             lookahead,
             end,
             group_open: false,
+            flush_at: None,
             stats: StepStats::default(),
         }
+    }
+
+    /// Also step a node at the instant its mailbox reaches `at` deliveries (None: only
+    /// when the protocol requires it). Extra steps are exact (a node may be stepped at
+    /// any instant: deliveries and passive timers run in order either way) and keep
+    /// each mailbox short: the direct transport uses it, since a step there costs a
+    /// call, not a round trip, and a short mailbox stays in the cache (measured: a
+    /// mailbox of a beacon interval made 200 vehicles 1.24x slower). Ignored with
+    /// lookahead.
+    pub fn set_flush(&mut self, at: Option<usize>) {
+        self.flush_at = at.map(|k| k.max(1));
     }
 
     /// Step later instants in the same round trip from now on (or not).
@@ -303,9 +321,13 @@ impl Coordinator {
     pub fn round(&mut self, engine: &mut ChannelEngine, t: SimTime, downs: Vec<(NodeId, Downlink)>) -> Round {
         let channel_event = !downs.is_empty();
         let mut now: Vec<NodeId> = Vec::new();
+        let mut full: Vec<NodeId> = Vec::new();
+        let flush_at = if self.lookahead { None } else { self.flush_at };
         for (id, d) in downs {
             if self.file(id, d) {
                 self.mark(id, &mut now);
+            } else if flush_at.is_some_and(|k| self.slots[id as usize].mailbox.len() >= k) {
+                full.push(id);
             }
         }
         while let Some(&Reverse((nt, id))) = self.wakes.peek() {
@@ -316,6 +338,13 @@ impl Coordinator {
             let s = &self.slots[id as usize];
             if s.due_at(nt) && !s.stepped {
                 self.stats.steps_timer += 1;
+                self.mark(id, &mut now);
+            }
+        }
+        let required = now.len();
+        for id in full {
+            if !self.slots[id as usize].stepped {
+                self.stats.steps_flush += 1;
                 self.mark(id, &mut now);
             }
         }
@@ -334,7 +363,7 @@ impl Coordinator {
         if channel_event {
             self.group_open = false;
         }
-        let instants = u64::from(!round.now.is_empty()) + round.ahead.len() as u64;
+        let instants = u64::from(required > 0) + round.ahead.len() as u64;
         if instants > 0 {
             self.stats.answer_instants += instants;
             if !self.group_open {
@@ -342,7 +371,7 @@ impl Coordinator {
                 self.group_open = true;
             }
             self.stats.round_trips += 1;
-            self.stats.steps += round.len() as u64;
+            self.stats.steps += (round.len() - (round.now.len() - required)) as u64;
         }
         round
     }
