@@ -20,6 +20,9 @@ version: "3.8"
 x-env: &env
   ROS_DOMAIN_ID: "${ROS_DOMAIN_ID:-0}"
   ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST
+  # Every process of the run holds it (docs/security.md); set your own with
+  # V2X_RUN_SECRET=... docker compose up.
+  V2X_RUN_SECRET: "${V2X_RUN_SECRET:-compose-demo-secret-change-me}"
   RUST_LOG: "info,rustdds=error,rustdds::network::udp_listener=off,ros2_client=error"
 
 services:

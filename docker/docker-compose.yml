@@ -27,6 +27,9 @@ x-node: &node
   environment: &env
     ROS_DOMAIN_ID: "${ROS_DOMAIN_ID:-0}"
     ROS_AUTOMATIC_DISCOVERY_RANGE: LOCALHOST
+    # Every process of the run holds it; a process without it can neither join nor
+    # pass for the channel (docs/security.md). Set your own: V2X_RUN_SECRET=... docker compose up
+    V2X_RUN_SECRET: "${V2X_RUN_SECRET:-compose-demo-secret-change-me}"
     RUST_LOG: "info,rustdds=error,rustdds::network::udp_listener=off,ros2_client=error"
 
 services:

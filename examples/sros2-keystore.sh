@@ -1,8 +1,17 @@
 #!/usr/bin/env bash
 # A DDS Security keystore in the SROS2 layout, made with openssl alone (no ros2 CLI):
 #
-#   examples/sros2-keystore.sh KEYSTORE ENCLAVE [ENCLAVE ...]
-#   e.g. examples/sros2-keystore.sh /tmp/keys /v2x_emu /v2x_emu/nodes /observer
+#   examples/sros2-keystore.sh KEYSTORE ENCLAVE[=ROLE] [ENCLAVE[=ROLE] ...]
+#   e.g. examples/sros2-keystore.sh /tmp/keys /v2x_emu /v2x_channel=channel /v2x_nodes=nodes /observer=observer
+#
+# ROLE says what the enclave may publish (every enclave may subscribe to everything):
+#   all       every topic (the default; `run`, which is channel and nodes in one process)
+#   channel   the channel's topics only: /v2x/scenario, /v2x/membership, /v2x/heartbeat,
+#             /v2x/<node>/downlink, /v2x/<node>/rx, /v2x/channel/stats, /v2x/markers, /clock
+#   nodes     a node process's topics only: /v2x/uplink, /v2x/heartbeat, /v2x/<node>/state
+#   observer  nothing of the run (echo, a viewer)
+# plus, for every role, the ROS 2 graph topics (ros_discovery_info, /parameter_events,
+# /rosout). So in a split run only the channel's enclave may write the channel's topics.
 #
 # Then run every process with
 #   ROS_SECURITY_KEYSTORE=KEYSTORE ROS_SECURITY_ENABLE=true ROS_SECURITY_STRATEGY=Enforce
@@ -23,8 +32,8 @@
 # data/metadata protection is NONE: RustDDS 0.15.1 fails to register the crypto of a
 # participant's second local endpoint ("CryptoHandle ... already associated with
 # receiver-specific encode key materials") and nothing is delivered; whole-message
-# (rtps) protection already covers every topic. Permissions: each enclave may publish and
-# subscribe every topic on those domains. For tests and demos: the CA key is
+# (rtps) protection already covers every topic. Permissions: by ROLE (above), on those
+# domains. For tests and demos: the CA key is
 # unencrypted on disk, and certificates are valid for ten years.
 set -euo pipefail
 if (($# < 2)); then
@@ -80,8 +89,25 @@ cat >"$ks/enclaves/governance.xml" <<'XML'
 XML
 sign "$ks/enclaves/governance.xml" "$ks/enclaves/governance.p7s"
 
-for enclave in "$@"; do
+topics() { # the DDS topic names a role may publish, as <topic> elements
+  local t=(ros_discovery_info rt/parameter_events rt/rosout)
+  case $1 in
+    all) t=('*') ;;
+    channel) t+=(rt/v2x/scenario rt/v2x/membership rt/v2x/heartbeat 'rt/v2x/*/downlink' 'rt/v2x/*/rx'
+                 rt/v2x/channel/stats rt/v2x/markers rt/clock) ;;
+    nodes) t+=(rt/v2x/uplink rt/v2x/heartbeat 'rt/v2x/*/state') ;;
+    observer) ;;
+    *) echo "sros2-keystore: unknown role $1 (all, channel, nodes, observer)" >&2; exit 2 ;;
+  esac
+  printf '<topic>%s</topic>' "${t[@]}"
+}
+
+for spec in "$@"; do
+  enclave=${spec%%=*}
+  role=all
+  [[ $spec == *=* ]] && role=${spec#*=}
   [[ $enclave == /* ]] || { echo "sros2-keystore: enclave $enclave must start with /" >&2; exit 2; }
+  publish=$(topics "$role")
   d="$ks/enclaves${enclave}"
   mkdir -p "$d"
   cn=$enclave
@@ -106,7 +132,7 @@ for enclave in "$@"; do
       <validity><not_before>$not_before</not_before><not_after>$not_after</not_after></validity>
       <allow_rule>
         <domains><id_range><min>0</min><max>232</max></id_range></domains>
-        <publish><topics><topic>*</topic></topics></publish>
+        <publish><topics>$publish</topics></publish>
         <subscribe><topics><topic>*</topic></topics></subscribe>
       </allow_rule>
       <default>DENY</default>
@@ -115,5 +141,5 @@ for enclave in "$@"; do
 </dds>
 XML
   sign "$d/permissions.xml" "$d/permissions.p7s"
-  echo "enclave $enclave: $d"
+  echo "enclave $enclave ($role): $d"
 done

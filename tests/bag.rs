@@ -108,3 +108,33 @@ fn a_recording_directory_that_cannot_be_used_fails_before_the_run() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success() && e.contains("--record") && e.contains("not a directory"), "{e}");
 }
+
+#[test]
+fn a_recording_replaces_only_its_own_and_is_never_left_half_written() {
+    let d = tempfile::tempdir().unwrap();
+    let bag = d.path().join("bag");
+    let rec = |seed: &str| {
+        Command::new(bin())
+            .args(["run", "--transport", "direct", "--quiet", "--duration", "3", "--seed", seed, "--record"])
+            .arg(&bag)
+            .output()
+            .unwrap()
+    };
+    // Twice into one folder: the second replaces the first, whole.
+    assert!(rec("1").status.success());
+    let first = std::fs::read(bag.join("v2x_0.mcap")).unwrap();
+    assert!(rec("2").status.success());
+    let second = std::fs::read(bag.join("v2x_0.mcap")).unwrap();
+    assert_ne!(first, second, "the second recording replaced the first");
+    let mut names: Vec<String> =
+        std::fs::read_dir(&bag).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    assert_eq!(names, ["metadata.yaml", "v2x_0.mcap"], "no part file is left once complete");
+    // A folder holding anything else (another bag's split file) is refused, naming it,
+    // and left as it was.
+    std::fs::write(bag.join("v2x_1.mcap"), b"someone else's").unwrap();
+    let o = rec("3");
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && e.contains("holds files that are not a v2x-emu recording (v2x_1.mcap)"), "{e}");
+    assert_eq!(std::fs::read(bag.join("v2x_0.mcap")).unwrap(), second, "the folder is untouched");
+}

@@ -127,6 +127,9 @@ fn bad_configs_are_rejected_with_the_key_and_range() {
     assert!(e.contains("area.radius_m"), "{e}");
     let e = run_err(&["--preset", "nope"]);
     assert!(e.contains("paper-250m"), "{e}");
+    // The largest u64 parses, but a scenario file cannot hold it: named before the run.
+    let e = run_err(&["--seed", "18446744073709551615"]);
+    assert!(e.contains("seed") && e.contains("0 to 9223372036854775807"), "{e}");
 }
 
 #[test]
@@ -148,4 +151,26 @@ fn echo_names_the_topics_it_reads_when_given_another() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("/v2x/veh_0/downlink is none of them") && err.contains("/v2x/markers"), "{err}");
     assert!(!err.contains("setup failed"), "not a setup failure: {err}");
+}
+
+#[test]
+fn outputs_that_cannot_be_written_leave_no_temporary_files() {
+    // summary.json cannot take its place (a directory is in the way): the run fails
+    // naming it, and none of its temporary files (.NAME.tmp-PID) stays behind.
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("out");
+    std::fs::create_dir_all(out.join("summary.json").join("in-the-way")).unwrap();
+    let o = command()
+        .args(["run", "--transport", "direct", "--quiet", "--duration", "3", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && e.contains("summary.json"), "{e}");
+    let left: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp-"))
+        .collect();
+    assert!(left.is_empty(), "temporary files left: {left:?}");
 }

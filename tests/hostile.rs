@@ -213,3 +213,46 @@ fn with_security_an_unenrolled_cyclone_peer_reads_nothing_and_changes_nothing() 
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success() && text.contains(" 0 failed"), "{text}\n{}", String::from_utf8_lossy(&o.stderr));
 }
+
+/// With DDS Security and an enclave per role (examples/sros2-keystore.sh
+/// ENCLAVE=ROLE): a split run with the channel's and the nodes' enclaves gives the
+/// direct transport's results, and a process holding only the nodes' credentials
+/// cannot pass for the channel: DDS Security refuses it the channel's writers.
+#[cfg(feature = "security")]
+#[test]
+fn with_security_only_the_channel_enclave_may_write_the_channel_topics() {
+    let d = tempfile::tempdir().unwrap();
+    let ks = d.path().join("keystore");
+    let o = Command::new("bash")
+        .arg(root().join("examples/sros2-keystore.sh"))
+        .arg(&ks)
+        .args(["/v2x_channel=channel", "/v2x_nodes=nodes"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "keystore: {}", String::from_utf8_lossy(&o.stderr));
+    let domain = 62;
+    let args = ["--vehicles", "6", "--duration", "4", "--seed", "2"];
+    let proc = |role_args: &[&str]| {
+        let mut c = on_domain(bin(), domain);
+        secured(&mut c, &ks).env("V2X_RUN_SECRET", "hostile-test-secret-62");
+        c.args(role_args).stdout(Stdio::null()).stderr(Stdio::piped());
+        c.spawn().unwrap()
+    };
+    let out = d.path().join("split");
+    let mut ch_args = vec!["channel", "--enclave", "/v2x_channel", "--quiet", "--out", out.to_str().unwrap()];
+    ch_args.extend(args);
+    let forger_args = ["channel", "--enclave", "/v2x_nodes", "--quiet", "--vehicles", "6", "--start-timeout", "5"];
+    let forger = proc(&forger_args);
+    let ch = proc(&ch_args);
+    std::thread::sleep(Duration::from_millis(500));
+    let nodes = proc(&["nodes", "--enclave", "/v2x_nodes", "--ids", "all"]);
+    let f = finish(forger, std::time::Duration::from_secs(60));
+    let fe = String::from_utf8_lossy(&f.stderr);
+    assert_eq!(f.status.code(), Some(2), "{fe}");
+    assert!(fe.contains("not allowed by security"), "{fe}");
+    let c = finish(ch, std::time::Duration::from_secs(90));
+    assert!(c.status.success(), "{}", String::from_utf8_lossy(&c.stderr));
+    let n = finish(nodes, std::time::Duration::from_secs(30));
+    assert!(n.status.success(), "{}", String::from_utf8_lossy(&n.stderr));
+    assert_eq!(science(summary(&out)), direct(&d.path().join("direct"), &args));
+}

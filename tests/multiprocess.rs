@@ -159,6 +159,7 @@ fn processes_in_separate_network_namespaces_give_the_direct_results() {
     let mk = |script: String| {
         let mut c = Command::new("unshare");
         c.args(["--net", "--", "sh", "-c", &script]).env("ROS_DOMAIN_ID", "23");
+        c.env("V2X_RUN_SECRET", common::test_secret(23));
         spawn(c)
     };
     let ch = mk(ch_cmd);
@@ -195,7 +196,9 @@ fn membership_refuses_and_names_what_is_wrong() {
     assert!(stderr(&o).contains("did not announce themselves within 3 s: veh_2-9, rsu_1-3"), "{}", stderr(&o));
     let _ = finish(part, Duration::from_secs(30));
 
-    // A second process announcing a node that is already hosted is refused, saying so.
+    // A second process that holds the secret claiming a node already hosted is a
+    // conflict, not first come first served: it is refused, saying so, and the run
+    // ends tainted (exit 4), naming both writers.
     let out = d.path().join("dup");
     let ch = spawn(channel_cmd(25, &out, &["--pace", "2"]));
     let all = spawn(v2x_on(25, &["nodes", "--ids", "all"]));
@@ -203,15 +206,25 @@ fn membership_refuses_and_names_what_is_wrong() {
     let o = finish(spawn(v2x_on(25, &["nodes", "--ids", "veh_2"])), Duration::from_secs(30));
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("the channel refused veh_2: veh_2 is already hosted by another process"),
+        stderr(&o).contains(
+            "the channel refused veh_2: veh_2 is already hosted by another process that holds the run secret"
+        ),
         "{}",
         stderr(&o)
     );
-    assert!(finish(ch, Duration::from_secs(60)).status.success());
-    assert!(finish(all, Duration::from_secs(30)).status.success());
+    let o = finish(ch, Duration::from_secs(60));
+    assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("veh_2 was claimed by two processes that hold the run secret (writers "),
+        "{}",
+        stderr(&o)
+    );
+    let _ = finish(all, Duration::from_secs(30));
     let t: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("transport.json")).unwrap()).unwrap();
-    assert!(t["refused"].as_u64().unwrap() >= 1);
+    assert_eq!(t["membership_conflicts"], 1);
+    assert_eq!(t["tainted"], true);
+    assert_eq!(summary(&out)["tainted"], true);
 
     // An id outside the scenario is refused before any announcement.
     let ch = spawn(channel_cmd(26, &d.path().join("outside"), &[]));
@@ -246,6 +259,108 @@ fn membership_refuses_and_names_what_is_wrong() {
     let t: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(a.join("transport.json")).unwrap()).unwrap();
     assert!(t["other_run"].as_u64().unwrap() > 0, "run B's messages reached run A's channel and were ignored");
+}
+
+/// `nodes` on `domain` holding `secret` instead of the test's.
+fn nodes_with_secret(domain: u16, secret: &str, args: &[&str]) -> Command {
+    let mut all = vec!["nodes"];
+    all.extend(args);
+    let mut c = v2x_on(domain, &all);
+    c.env("V2X_RUN_SECRET", secret);
+    c
+}
+
+fn transport(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("transport.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn an_impostor_without_the_run_secret_cannot_take_nodes() {
+    if !inside_lo_netns("an_impostor_without_the_run_secret_cannot_take_nodes") {
+        return;
+    }
+    // The attack: a peer that read the run id from /v2x/scenario announces
+    // nodes before the real process and answers their steps. Without the secret its
+    // hellos and answers do not verify: the channel drops and counts them, the real
+    // process gets every node, and the results are the direct transport's.
+    let d = tempfile::tempdir().unwrap();
+    let reference = d.path().join("direct");
+    direct(&reference);
+    let out = d.path().join("impostor");
+    let ch = spawn(channel_cmd(180, &out, &["--record"]));
+    let impostor = spawn(nodes_with_secret(
+        180,
+        "not-the-run-secret-0001",
+        &["--ids", "veh_0-9,rsu_0-3", "--fault-impostor", "--channel-timeout", "3"],
+    ));
+    std::thread::sleep(Duration::from_millis(1500));
+    let real = spawn(v2x_on(180, &["nodes", "--ids", "all"]));
+    let o = finish(ch, Duration::from_secs(90));
+    assert!(o.status.success(), "channel failed: {}", stderr(&o));
+    let r = finish(real, Duration::from_secs(30));
+    assert!(r.status.success() && stderr(&r).contains("over;"), "{}", stderr(&r));
+    let i = finish(impostor, Duration::from_secs(30));
+    assert!(!i.status.success(), "the impostor never saw the run end: {}", stderr(&i));
+    assert_same_as_direct(&out, &reference, "channel + an impostor + the real node process");
+    let t = transport(&out);
+    assert!(t["unauthenticated"].as_u64().unwrap() > 0, "the impostor's messages were counted: {t}");
+    assert_eq!(t["membership_conflicts"], 0);
+    assert_eq!(t["tainted"], false);
+    assert_eq!(t["node_processes"], 1);
+    assert!(stderr(&o).contains("not tagged with this run's secret") || t["unauthenticated"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn a_forged_scenario_or_a_replayed_step_changes_nothing() {
+    if !inside_lo_netns("a_forged_scenario_or_a_replayed_step_changes_nothing") {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let reference = d.path().join("direct");
+    direct(&reference);
+    // A forger publishes a scenario with the real run id first (another scenario, its
+    // own secret). The node process drops it, naming it, and joins the real channel.
+    let mut forger_args = vec!["channel", "--quiet", "--run-id", "real", "--start-timeout", "20"];
+    forger_args.extend(["--vehicles", "10", "--duration", "6", "--seed", "99"]);
+    let mut forger = v2x_on(181, &forger_args);
+    forger.env("V2X_RUN_SECRET", "the-forgers-own-secret");
+    let forger = spawn(forger);
+    // The node process comes first and sees only the forger's scenario for a while.
+    let nodes = spawn(v2x_on(181, &["nodes", "--ids", "all", "--run-id", "real"]));
+    std::thread::sleep(Duration::from_secs(2));
+    let out = d.path().join("real");
+    let ch = spawn(channel_cmd(181, &out, &["--record", "--run-id", "real", "--fault-replay", "veh_3@2.0"]));
+    let o = finish(ch, Duration::from_secs(90));
+    assert!(o.status.success(), "channel failed: {}", stderr(&o));
+    let n = finish(nodes, Duration::from_secs(30));
+    assert!(n.status.success(), "{}", stderr(&n));
+    assert!(stderr(&n).contains("scenario of run real from writer"), "{}", stderr(&n));
+    assert!(stderr(&n).contains("dropped: not tagged with this process's run secret"), "{}", stderr(&n));
+    // The replayed step (a captured copy, its tag intact) was dropped by veh_3 as out
+    // of order, counted, and changed nothing.
+    assert!(stderr(&n).contains("out of order"), "{}", stderr(&n));
+    assert_same_as_direct(&out, &reference, "a forged scenario and a replayed step");
+    let t = transport(&out);
+    assert!(t["forged_downlinks"].as_u64().unwrap() >= 1, "{t}");
+    assert_eq!(t["tainted"], false);
+    let _ = finish(forger, Duration::from_secs(60));
+
+    // A node process with the wrong secret finds no run it may join, and says why.
+    let ch = spawn(channel_cmd(182, &d.path().join("wrong"), &[]));
+    std::thread::sleep(Duration::from_millis(1500));
+    let o = finish(
+        spawn(nodes_with_secret(182, "a-wrong-secret-for-182", &["--ids", "all", "--start-timeout", "4"])),
+        Duration::from_secs(30),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("none tagged with this process's run secret (fingerprint "), "{}", stderr(&o));
+    let _ = finish(ch, Duration::from_secs(30));
+    // And without any secret it says what it needs before it touches DDS.
+    let mut c = v2x_on(182, &["nodes", "--ids", "all"]);
+    c.env_remove("V2X_RUN_SECRET");
+    let o = finish(spawn(c), Duration::from_secs(30));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("needs its run's secret: --run-secret SECRET or V2X_RUN_SECRET"), "{}", stderr(&o));
 }
 
 #[test]

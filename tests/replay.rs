@@ -127,6 +127,8 @@ fn bad_records_and_refused_runs_name_what_is_wrong() {
     );
     case(&|b| b.lines().filter(|l| !l.contains("\"end\"")).collect::<Vec<_>>().join("\n"), "no end line");
     case(&|b| b.replacen("\"hex\":\"00", "\"hex\":\"zz", 1), "payload.hex");
+    // Padded past what a record of this scenario can hold: refused before it is read.
+    case(&|b| format!("{}{b}", "\n".repeat(20_000_000)), "more than a record of this scenario can hold");
     std::fs::write(rec.join("external_inputs.jsonl"), &body).unwrap();
     // Not a run directory.
     let o = replay(&d.path().join("nowhere"), &d.path().join("y"));

@@ -287,3 +287,20 @@ fn echo_reads_the_rviz_markers_of_a_paced_run() {
     let markers = lines[1]["markers"].as_array().unwrap();
     assert!(markers.iter().any(|m| m["ns"] == "vehicles"), "vehicle markers: {}", lines[1]);
 }
+
+#[test]
+fn a_scenario_without_nodes_exits_as_on_the_direct_transport() {
+    // Nothing to measure: both transports write their outputs and exit 3, saying so
+    // (the ros2 transport used to refuse with "a node host needs at least one node").
+    let d = tempfile::tempdir().unwrap();
+    let cfg = d.path().join("empty.toml");
+    std::fs::write(&cfg, "duration_s = 2.0\n[vehicles]\ncount = 0\n[rsus]\ncount = 0\n").unwrap();
+    let cfg = cfg.to_str().unwrap();
+    let (r, x) = (d.path().join("ros2"), d.path().join("direct"));
+    let ro = run("ros2", &r, &["--config", cfg], 190);
+    let xo = run("direct", &x, &["--config", cfg], 190);
+    assert_eq!(xo.status.code(), Some(3), "{}", String::from_utf8_lossy(&xo.stderr));
+    assert_eq!(ro.status.code(), Some(3), "{}", String::from_utf8_lossy(&ro.stderr));
+    assert!(String::from_utf8_lossy(&ro.stderr).contains("nothing was measured"));
+    assert_eq!(science(summary(&r)), science(summary(&x)));
+}

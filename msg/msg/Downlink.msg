@@ -23,3 +23,6 @@ RxFrame[] rx
 CbrSample[] cbr
 # LTE-V2X transmissions the vehicle's radio sensed since its previous step (SPS only).
 SensedTx[] sensed
+# Its tag: HMAC-SHA256 over the type, the writer's GID and this message with an empty
+# tag, keyed per run from the run secret (16 bytes).
+uint8[] auth

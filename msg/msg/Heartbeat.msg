@@ -12,3 +12,6 @@ uint8 role
 uint32[] nodes
 # From the channel: the run is over, node processes leave.
 bool finished
+# Its tag: HMAC-SHA256 over the type, the writer's GID and this message with an empty
+# tag, keyed per run from the run secret (16 bytes).
+uint8[] auth

@@ -10,3 +10,6 @@ uint32 node
 uint8[] writer
 # Why: not in the scenario, already hosted by another process, or the run has started.
 string reason
+# Its tag: HMAC-SHA256 over the type, the writer's GID and this message with an empty
+# tag, keyed per run from the run secret (16 bytes).
+uint8[] auth

@@ -12,3 +12,6 @@ string config_json
 uint32 vehicles
 # RSUs in the scenario: nodes rsu_0 .. rsu_<rsus-1>.
 uint32 rsus
+# Its tag: HMAC-SHA256 over the type, the writer's GID and this message with an empty
+# tag, keyed per run from the run secret (16 bytes).
+uint8[] auth

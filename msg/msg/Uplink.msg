@@ -52,3 +52,6 @@ uint64[] cancel_tx
 TxRequest[] tx
 Generated[] generated
 NodeState[] states
+# Its tag: HMAC-SHA256 over the type, the writer's GID and this message with an empty
+# tag, keyed per run from the run secret (16 bytes).
+uint8[] auth

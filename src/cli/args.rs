@@ -129,6 +129,12 @@ pub(crate) struct Ros2Args {
     /// ros2: the run id node processes join with `--run-id` (default: a fresh one).
     #[arg(long)]
     pub(crate) run_id: Option<String>,
+    /// ros2: the run secret every node process must hold (at least 16 printable
+    /// characters); default V2X_RUN_SECRET, else a fresh one (`channel` prints it).
+    /// Every protocol message is tagged with it (docs/security.md). Prefer the
+    /// environment variable: a command line is visible to every local user.
+    #[arg(long)]
+    pub(crate) run_secret: Option<String>,
     /// Fault injection (tests): NODE@SECONDS makes that node stop answering at that
     /// simulated time, e.g. veh_3@2.5.
     #[arg(long, hide = true)]
@@ -144,12 +150,41 @@ pub(crate) struct Ros2Args {
     /// spoofing DDS peer would) at its first step from then on.
     #[arg(long, hide = true)]
     pub(crate) fault_forge: Option<String>,
+    /// Fault injection (tests): NODE@SECONDS replays that node's previous step after
+    /// its first step from then on (a captured step sent again, its tag intact).
+    #[arg(long, hide = true)]
+    pub(crate) fault_replay: Option<String>,
     /// ros2: run the channel, the nodes and the DDS threads on one CPU: `auto` (the
     /// default) pins `run` (the whole network in one process) to the CPU it starts on
     /// and leaves `channel` unpinned; `off`; or a CPU number. One CPU is faster than
     /// two for the DDS round trips (docs/performance.md).
     #[arg(long, default_value = "auto")]
     pub(crate) pin_cpu: String,
+}
+
+/// A fault injection's NODE@SECONDS.
+fn node_at(
+    sc: &Scenario,
+    flag: &str,
+    spec: Option<&str>,
+) -> Result<Option<(v2x_core::protocol::NodeId, v2x_core::time::SimTime)>> {
+    let Some(spec) = spec else { return Ok(None) };
+    let (name, at) = spec.split_once('@').with_context(|| format!("{flag} expects NODE@SECONDS"))?;
+    let id = sc.node_id(name).with_context(|| format!("{flag}: unknown node `{name}`"))?;
+    let at: f64 = at.parse().with_context(|| format!("{flag}: SECONDS is not a number"))?;
+    Ok(Some((id, v2x_core::time::SimTime::from_secs_f64(at))))
+}
+
+/// The run secret from `--run-secret`, else `V2X_RUN_SECRET`, else None.
+pub(crate) fn run_secret(flag: Option<&str>) -> Result<Option<ros2::RunSecret>> {
+    let (text, from) = match flag {
+        Some(t) => (t.to_string(), "--run-secret".to_string()),
+        None => match std::env::var(ros2::auth::SECRET_ENV) {
+            Ok(t) => (t, ros2::auth::SECRET_ENV.to_string()),
+            Err(_) => return Ok(None),
+        },
+    };
+    ros2::RunSecret::parse(&text).map(Some).map_err(|e| anyhow::anyhow!("{from}: {e}"))
 }
 
 impl Ros2Args {
@@ -182,6 +217,7 @@ impl Ros2Args {
             }
         }
         o.run_id.clone_from(&self.run_id);
+        o.secret = run_secret(self.run_secret.as_deref())?;
         o.stall = match &self.fault_stall {
             None => None,
             Some(spec) => {
@@ -198,15 +234,8 @@ impl Ros2Args {
             "auto" | "off" => None,
             n => Some(n.parse::<usize>().ok().with_context(|| format!("--pin-cpu {n:?}: auto, off or a CPU number"))?),
         };
-        o.forge = match &self.fault_forge {
-            None => None,
-            Some(spec) => {
-                let (name, at) = spec.split_once('@').context("--fault-forge expects NODE@SECONDS")?;
-                let id = sc.node_id(name).with_context(|| format!("--fault-forge: unknown node `{name}`"))?;
-                let at: f64 = at.parse().context("--fault-forge: SECONDS is not a number")?;
-                Some((id, v2x_core::time::SimTime::from_secs_f64(at)))
-            }
-        };
+        o.forge = node_at(sc, "--fault-forge", self.fault_forge.as_deref())?;
+        o.replay = node_at(sc, "--fault-replay", self.fault_replay.as_deref())?;
         Ok(o)
     }
 }

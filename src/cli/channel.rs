@@ -36,8 +36,22 @@ pub(crate) fn cmd_channel(a: ChannelArgs) -> Result<()> {
     let mut opts = a.ros2.options(&sc)?;
     let run_id = opts.run_id.clone().unwrap_or_else(ros2::wire::new_run_id);
     opts.run_id = Some(run_id.clone());
+    if opts.secret.is_none() {
+        let s = ros2::RunSecret::generate()?;
+        // Shown once, where the operator starts the node processes from.
+        eprintln!(
+            "v2x-emu channel: no run secret given: generated one; start the node processes with {}={}",
+            ros2::auth::SECRET_ENV,
+            s.to_text()
+        );
+        opts.secret = Some(s);
+    }
+    let fingerprint = opts.secret.as_ref().map(ros2::RunSecret::fingerprint).unwrap_or_default();
     // Node processes join with this id; print it where a script can read it.
-    eprintln!("v2x-emu channel: run {run_id}, {} nodes, waiting for `v2x-emu nodes`", sc.nodes());
+    eprintln!(
+        "v2x-emu channel: run {run_id}, {} nodes, run secret {fingerprint}, waiting for `v2x-emu nodes`",
+        sc.nodes()
+    );
     let stop = stop_on_signals("finishing the run and writing partial outputs");
     let bar = progress_bar(a.quiet, config.duration_s);
     let show = |t: v2x_core::time::SimTime| {

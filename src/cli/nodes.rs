@@ -15,6 +15,11 @@ pub(crate) struct NodesArgs {
     /// Join this run (as printed by the channel); default: the only run on the domain.
     #[arg(long)]
     pub(crate) run_id: Option<String>,
+    /// The run's secret, as the channel was given or printed it (at least 16 printable
+    /// characters); default V2X_RUN_SECRET. Prefer the environment variable: a command
+    /// line is visible to every local user.
+    #[arg(long)]
+    pub(crate) run_secret: Option<String>,
     /// How long to wait for the channel's scenario [s].
     #[arg(long, default_value_t = 60.0)]
     pub(crate) start_timeout: f64,
@@ -31,6 +36,10 @@ pub(crate) struct NodesArgs {
     /// Only errors.
     #[arg(long, short)]
     pub(crate) quiet: bool,
+    /// Fault injection (tests): join without the run's secret, as an impostor that
+    /// read the run id would (its messages carry its own secret's tags).
+    #[arg(long, hide = true)]
+    pub(crate) fault_impostor: bool,
 }
 
 pub(crate) fn cmd_nodes(a: NodesArgs) -> Result<()> {
@@ -41,13 +50,21 @@ pub(crate) fn cmd_nodes(a: NodesArgs) -> Result<()> {
             bail!("--run-id {id:?}: 1 to 64 letters, digits, '-' or '_'");
         }
     }
+    let Some(secret) = run_secret(a.run_secret.as_deref())? else {
+        bail!(
+            "v2x-emu nodes needs its run's secret: --run-secret SECRET or {}=SECRET (the channel prints the one it generated, or give every process of the run the same one)",
+            ros2::auth::SECRET_ENV
+        );
+    };
     let opts = NodesOptions {
         domain_id,
         discovery: discovery_from(a.discovery, env_discovery),
         run_id: a.run_id,
+        secret,
         start_timeout: secs("--start-timeout", a.start_timeout, 3600.0)?,
         channel_timeout: secs("--channel-timeout", a.channel_timeout, 3600.0)?,
         admit: Some(crate::sys::admit_default()),
+        impostor: a.fault_impostor,
     };
     let stop = stop_on_signals("leaving the run");
     let report = ros2::run_nodes(ids, opts, stop)?;

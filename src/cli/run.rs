@@ -215,15 +215,19 @@ pub(crate) fn finish_run(
     if let Some(e) = &result.sink_error {
         bail!("{e} (the other outputs are written)");
     }
-    if let Some(e) = failure {
+    if let Some(e) = failure.as_ref().filter(|_| !result.tainted) {
         bail!("{e} (outputs gathered so far written, marked partial)");
     }
     if result.tainted {
+        if let Some(e) = &failure {
+            eprintln!("error: {e}");
+        }
         let ts = transport_stats.as_ref();
         eprintln!(
-            "error: the run is tainted: nodes acted on forged steps ({} answers to steps never sent, {} steps conflicting with one acted on; {} forged downlinks dropped); its outputs are written, marked \"tainted\": true, and must not be used",
+            "error: the run is tainted: nodes acted on forged steps or a node was claimed twice ({} answers to steps never sent, {} steps conflicting with one acted on, {} nodes claimed by two processes; {} forged downlinks dropped); its outputs are written, marked \"tainted\": true, and must not be used",
             ts.map_or(0, |t| t.answers_to_unsent_steps),
             ts.map_or(0, |t| t.node_anomalies),
+            ts.map_or(0, |t| t.membership_conflicts),
             ts.map_or(0, |t| t.forged_downlinks)
         );
         std::process::exit(4);

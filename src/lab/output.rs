@@ -463,7 +463,16 @@ pub fn write_outputs(dir: &Path, r: &RunResult, extra: Vec<(&'static str, Vec<u8
     let (summary, mut files) = render(r)?;
     files.extend(extra);
     let sc = r.scenario.clone();
-    stream_csv(dir, "timeseries.csv", r.metrics.state_rows(move |j| sc.node_name(j)))?;
-    commit(dir, files, &["timeseries.csv"])?;
+    let mut names: Vec<&'static str> = files.iter().map(|(n, _)| *n).collect();
+    names.push("timeseries.csv");
+    let written = stream_csv(dir, "timeseries.csv", r.metrics.state_rows(move |j| sc.node_name(j)))
+        .and_then(|()| commit(dir, files, &["timeseries.csv"]));
+    if written.is_err() {
+        // A full disk, a file in the way: no temporary file of ours stays behind.
+        for name in names {
+            let _ = std::fs::remove_file(tmp_path(dir, name));
+        }
+    }
+    written?;
     Ok(summary)
 }

@@ -31,7 +31,14 @@ pub fn command() -> Command {
 pub fn v2x_on(domain: u16, args: &[&str]) -> Command {
     let mut c = command();
     c.env("ROS_DOMAIN_ID", domain.to_string()).args(args);
+    // Every process of a test's run holds the same run secret (one per domain).
+    c.env("V2X_RUN_SECRET", test_secret(domain));
     c
+}
+
+/// The run secret the processes of a test on `domain` share.
+pub fn test_secret(domain: u16) -> String {
+    format!("v2x-test-run-secret-{domain}")
 }
 
 /// The project's root.

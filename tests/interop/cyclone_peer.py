@@ -178,6 +178,7 @@ class Uplink(IdlStruct, typename=ros("v2x_msgs", "Uplink")):
     tx: t.sequence[TxRequest] = field(default_factory=list)
     generated: t.sequence[Generated] = field(default_factory=list)
     states: t.sequence[NodeState] = field(default_factory=list)
+    auth: t.sequence[t.uint8] = field(default_factory=list)
 
 
 @dataclass
@@ -187,6 +188,7 @@ class Scenario(IdlStruct, typename=ros("v2x_msgs", "Scenario")):
     config_json: str = ""
     vehicles: t.uint32 = 0
     rsus: t.uint32 = 0
+    auth: t.sequence[t.uint8] = field(default_factory=list)
 
 
 @dataclass
@@ -375,6 +377,7 @@ def main():
             dropped = tr["unknown_node"] + tr["foreign_writer"]
             # (In one process the channel knows every node's writer, so a forged hello is
             # a foreign writer, not a refusal.)
+            c.check(tr["unauthenticated"] > 0, f"forged hellos (no run tag) counted and dropped ({tr['unauthenticated']})")
             c.check(tr["unknown_node"] > 0 and tr["foreign_writer"] > 0 and tr["other_run"] > 0,
                     f"forged uplinks counted and dropped ({tr['unknown_node']} unknown id, {tr['foreign_writer']} foreign writer, "
                     f"{tr['other_run']} other run, {tr['refused']} hellos refused)")

@@ -129,6 +129,9 @@ ros_msg! {
         cbr: Vec<CbrSample>,
         /// LTE-V2X transmissions sensed since the last step (SPS only).
         sensed: Vec<SensedTx>,
+        /// Its tag: HMAC-SHA256 over the type, the writer's GID and this message with
+        /// an empty tag, keyed per run from the run secret (`v2x_ros2::auth`) [16 bytes].
+        auth: Vec<u8>,
     }
 }
 
@@ -294,6 +297,9 @@ ros_msg! {
         generated: Vec<Generated>,
         /// State samples, applied last.
         states: Vec<NodeState>,
+        /// Its tag: HMAC-SHA256 over the type, the writer's GID and this message with
+        /// an empty tag, keyed per run from the run secret (`v2x_ros2::auth`) [16 bytes].
+        auth: Vec<u8>,
     }
 }
 
@@ -311,6 +317,9 @@ ros_msg! {
         vehicles: u32,
         /// RSUs in the scenario (`rsu_0` … `rsu_<rsus-1>`).
         rsus: u32,
+        /// Its tag: HMAC-SHA256 over the type, the writer's GID and this message with
+        /// an empty tag, keyed per run from the run secret (`v2x_ros2::auth`) [16 bytes].
+        auth: Vec<u8>,
     }
 }
 
@@ -325,6 +334,9 @@ ros_msg! {
         writer: Vec<u8>,
         /// Why, in words (unknown id, already hosted elsewhere, run started).
         reason: String,
+        /// Its tag: HMAC-SHA256 over the type, the writer's GID and this message with
+        /// an empty tag, keyed per run from the run secret (`v2x_ros2::auth`) [16 bytes].
+        auth: Vec<u8>,
     }
 }
 
@@ -339,6 +351,9 @@ ros_msg! {
         nodes: Vec<u32>,
         /// The channel: the run is over (node processes leave).
         finished: bool,
+        /// Its tag: HMAC-SHA256 over the type, the writer's GID and this message with
+        /// an empty tag, keyed per run from the run secret (`v2x_ros2::auth`) [16 bytes].
+        auth: Vec<u8>,
     }
 }
 

@@ -39,6 +39,9 @@ use crate::order::TimeOrder;
 
 /// The MCAP file's name inside the recording folder.
 pub const MCAP_FILE: &str = "v2x_0.mcap";
+/// The MCAP file while it is written: renamed to [`MCAP_FILE`] once complete, so a
+/// recording cut short (a full disk, a kill) never lies under the final name.
+pub const PART_FILE: &str = "v2x_0.mcap.part";
 /// The rosbag2 metadata file's name.
 pub const METADATA_FILE: &str = "metadata.yaml";
 /// Messages waiting for time order beyond this many bytes are written at once, out of
@@ -103,6 +106,14 @@ pub enum BagError {
     /// The folder given is a file.
     #[error("--record {0}: exists and is not a directory")]
     NotADirectory(String),
+    /// The folder holds files that are not a recording of ours.
+    #[error("--record {dir}: holds files that are not a v2x-emu recording ({files}); record into a new or empty folder, or remove them")]
+    Foreign {
+        /// The folder.
+        dir: String,
+        /// The files found.
+        files: String,
+    },
     /// A file of the recording could not be created or written.
     #[error("{what}: {why}")]
     Write {
@@ -133,17 +144,32 @@ fn qos_yaml(depth: usize) -> String {
 
 impl BagWriter {
     /// Start a recording of scenario `sc` in folder `dir` (created; an earlier
-    /// recording there is replaced).
+    /// recording of ours there is replaced; a folder holding anything else is refused).
+    /// The MCAP file is written as [`PART_FILE`] and renamed when complete.
     pub fn create(dir: &Path, sc: Arc<Scenario>) -> Result<BagWriter, BagError> {
         if dir.exists() && !dir.is_dir() {
             return Err(BagError::NotADirectory(dir.display().to_string()));
         }
+        if let Ok(entries) = std::fs::read_dir(dir) {
+            let mut foreign: Vec<String> = entries
+                .filter_map(Result::ok)
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .filter(|n| ![MCAP_FILE, METADATA_FILE, PART_FILE].contains(&n.as_str()))
+                .collect();
+            if !foreign.is_empty() {
+                foreign.sort();
+                return Err(BagError::Foreign { dir: dir.display().to_string(), files: foreign.join(", ") });
+            }
+        }
         std::fs::create_dir_all(dir)
             .map_err(|e| failed(format!("--record {}: cannot create the directory", dir.display()))(e.to_string()))?;
-        let _ = std::fs::remove_file(dir.join(METADATA_FILE));
-        let path = dir.join(MCAP_FILE);
+        // An earlier recording here goes first: never half of one beside the other.
+        for f in [METADATA_FILE, MCAP_FILE] {
+            let _ = std::fs::remove_file(dir.join(f));
+        }
+        let path = dir.join(PART_FILE);
         let file = File::create(&path)
-            .map_err(|e| failed(format!("--record {}: cannot write {MCAP_FILE}", dir.display()))(e.to_string()))?;
+            .map_err(|e| failed(format!("--record {}: cannot write {PART_FILE}", dir.display()))(e.to_string()))?;
         let w = mcap::WriteOptions::new()
             .profile("ros2")
             .library(format!("v2x-emu {}", env!("CARGO_PKG_VERSION")))
@@ -252,7 +278,7 @@ impl BagWriter {
             publish_time: t_ns,
         };
         if let Err(e) = w.write_to_known_channel(&header, bytes) {
-            self.error = Some(failed(format!("writing {}", self.dir.join(MCAP_FILE).display()))(e.to_string()));
+            self.error = Some(failed(format!("writing {}", self.dir.join(PART_FILE).display()))(e.to_string()));
             return;
         }
         tp.count += 1;
@@ -406,19 +432,39 @@ impl BagWriter {
     fn finish_bag(&mut self, end: SimTime) -> Result<String, BagError> {
         self.flush_to(end + v2x_core::time::SimDuration(1));
         if let Some(e) = self.error.take() {
-            return Err(e);
+            self.w = None;
+            let _ = std::fs::remove_file(self.dir.join(PART_FILE));
+            return Err(match e {
+                BagError::Write { what, why } => {
+                    BagError::Write { what: format!("{what} (the incomplete recording was removed)"), why }
+                }
+                e => e,
+            });
         }
         let meta = self.metadata_yaml();
         let Some(mut w) = self.w.take() else { return Err(BagError::Finished) };
         let mut md = BTreeMap::new();
         md.insert("serialized_metadata".to_string(), meta.clone());
         md.insert("ROS_DISTRO".to_string(), "jazzy".to_string());
-        w.write_metadata(&mcap::records::Metadata { name: "rosbag2".into(), metadata: md })
+        let done = w
+            .write_metadata(&mcap::records::Metadata { name: "rosbag2".into(), metadata: md })
             .and_then(|()| w.finish().map(|_| ()))
-            .map_err(|e| failed(format!("writing {}", self.dir.join(MCAP_FILE).display()))(e.to_string()))?;
+            .map_err(|e| e.to_string());
         drop(w);
-        std::fs::write(self.dir.join(METADATA_FILE), meta)
-            .map_err(|e| failed(format!("writing {}", self.dir.join(METADATA_FILE).display()))(e.to_string()))?;
+        let part = self.dir.join(PART_FILE);
+        let done = done
+            .and_then(|()| std::fs::rename(&part, self.dir.join(MCAP_FILE)).map_err(|e| e.to_string()))
+            .and_then(|()| std::fs::write(self.dir.join(METADATA_FILE), &meta).map_err(|e| e.to_string()));
+        if let Err(why) = done {
+            // Incomplete: removed, so that nothing in the folder passes for a recording.
+            for f in [PART_FILE, MCAP_FILE, METADATA_FILE] {
+                let _ = std::fs::remove_file(self.dir.join(f));
+            }
+            return Err(failed(format!(
+                "writing the recording in {} (the incomplete recording was removed)",
+                self.dir.display()
+            ))(why));
+        }
         let bytes = std::fs::metadata(self.dir.join(MCAP_FILE)).map_or(0, |m| m.len());
         let mut r = format!(
             "recording in {}: {} messages on {} topics, {:.1} MB",

@@ -195,6 +195,19 @@ pub fn load(dir: &Path) -> Result<Replay, RecordError> {
     let sc = Scenario::new(&config).map_err(|e| RecordError::Scenario { path: p, why: e.to_string() })?;
     let rec_path = dir.join(RECORD_FILE);
     let path = rec_path.display().to_string();
+    // Nothing larger than a faithful record of this scenario can be one: refused before
+    // it is read, so a padded file costs no memory.
+    let bound = max_record_bytes(&sc);
+    let size =
+        std::fs::metadata(&rec_path).map_err(|e| RecordError::Io { path: path.clone(), why: e.to_string() })?.len();
+    if size > bound {
+        return Err(RecordError::Record {
+            path,
+            why: format!(
+                "{size} bytes, more than a record of this scenario can hold ({bound} bytes: a pose per poll instant and external.max_queued_payloads payloads of external.max_payload_bytes per vehicle)"
+            ),
+        });
+    }
     let text =
         std::fs::read_to_string(&rec_path).map_err(|e| RecordError::Io { path: path.clone(), why: e.to_string() })?;
     let (inputs, end, partial) = parse(&sc, &text).map_err(|(line, why)| match line {
@@ -205,6 +218,18 @@ pub fn load(dir: &Path) -> Result<Replay, RecordError> {
 }
 
 type Parsed = (Vec<(NodeId, SimTime, ExternalInput)>, SimTime, bool);
+
+/// The largest record a run of `sc` can write [bytes]: per external vehicle and poll
+/// instant, a pose line and `max_queued_payloads` payload lines of `max_payload_bytes`
+/// (hex), each with room for its keys and numbers, plus the end line.
+pub fn max_record_bytes(sc: &Scenario) -> u64 {
+    const LINE_BYTES: u64 = 512;
+    let externals = u64::from(sc.vehicles - sc.emulated);
+    let polls = sc.end.as_nanos() / sc.external.poll.as_nanos().max(1) + 2;
+    let payload_line = LINE_BYTES + 2 * u64::from(sc.external.max_payload_bytes);
+    let per_poll = LINE_BYTES + sc.external.max_queued_payloads as u64 * payload_line;
+    externals.saturating_mul(polls).saturating_mul(per_poll).saturating_add(4 * LINE_BYTES)
+}
 
 /// Parse a record against its scenario; errors carry the 1-based line (None: the
 /// record as a whole).

@@ -109,6 +109,30 @@ pub enum Ros2Error {
         /// Timeout [s].
         timeout_s: f64,
     },
+    /// Two processes that hold the run's secret claimed one node: the run ends, tainted.
+    #[error("run {run_id}: {node} was claimed by two processes that hold the run secret (writers {first} and {second}); the run is tainted: start each node in one process only, and keep the secret to the run's own processes")]
+    Conflict {
+        /// The run.
+        run_id: String,
+        /// Node name.
+        node: String,
+        /// The writer bound first (GID, hex).
+        first: String,
+        /// The writer that claimed it too (GID, hex).
+        second: String,
+    },
+    /// A node host: no scenario on the domain carried this run secret's tag.
+    #[error("{count} scenario(s) seen on ROS_DOMAIN_ID {domain} ({runs}), none tagged with this process's run secret (fingerprint {fingerprint}): give every process of the run the channel's secret (--run-secret or V2X_RUN_SECRET)")]
+    Unauthenticated {
+        /// Scenarios seen.
+        count: u64,
+        /// Their run ids.
+        runs: String,
+        /// Domain.
+        domain: u16,
+        /// The fingerprint of the secret held.
+        fingerprint: String,
+    },
     /// A node host: the channel stopped.
     #[error("run {run_id}: the channel sent no heartbeat for {after_s} s; leaving")]
     ChannelLost {
@@ -162,8 +186,13 @@ pub struct TransportStats {
     pub unknown_node: u64,
     /// Uplinks of another run on the same domain (dropped).
     pub other_run: u64,
-    /// Announcements refused (id outside the scenario, already hosted, run started).
+    /// Announcements refused (id outside the scenario, run started).
     pub refused: u64,
+    /// Protocol messages of this run without a valid tag of the run secret: hellos,
+    /// answers and heartbeats of processes that do not hold it (dropped).
+    pub unauthenticated: u64,
+    /// Nodes claimed by two processes that both hold the secret (ends the run, tainted).
+    pub membership_conflicts: u64,
     /// Answers to a step already answered (resends; dropped, harmless).
     pub unexpected_seq: u64,
     /// Answers to a step the channel never sent: a node acted on a forged step

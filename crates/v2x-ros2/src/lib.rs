@@ -32,6 +32,7 @@
 //! is lost (the run ends naming every lost node, or, in paced runs with
 //! `OnNodeLoss::Continue`, the node is marked down and the run goes on).
 
+pub mod auth;
 mod channel;
 pub mod dds;
 mod echo;
@@ -43,6 +44,7 @@ pub mod pingpong;
 mod process;
 pub mod wire;
 
+pub use auth::{RunSecret, SecretError};
 pub use echo::echo;
 pub use error::{Failure, Ros2Error, TransportStats};
 pub use options::{NodesOptions, OnNodeLoss, Pace, Ros2Options};
@@ -77,23 +79,42 @@ pub fn run(
     runtime()?.block_on(async {
         let ctx = dds::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
+        // One process: the secret never leaves it.
+        let mut opts = opts;
+        let secret = match opts.secret.take() {
+            Some(s) => s,
+            None => RunSecret::generate().map_err(|e| Ros2Error::Setup(e.to_string()))?,
+        };
+        let key = secret.key(&run_id);
+        opts.secret = Some(secret);
         let mut chan = channel::ChannelSide::new(&ctx, sc.clone(), run_id.clone(), &opts)?;
         chan.set_sinks(sinks);
         let ids: Vec<NodeId> = (0..sc.nodes()).collect();
         let faults = host::Faults { stall: opts.stall, drop_every: opts.drop_every };
-        let hosted = host::NodeHost::start(
-            &ctx,
-            sc.clone(),
-            run_id,
-            &ids,
-            host::ChannelWriters::Exact(chan.downlink_gids()),
-            faults,
-        )?;
+        // A scenario without nodes runs the channel alone (and measures nothing, as on
+        // the direct transport).
+        let hosted = if ids.is_empty() {
+            None
+        } else {
+            Some(host::NodeHost::start(
+                &ctx,
+                sc.clone(),
+                run_id,
+                &key,
+                &ids,
+                host::ChannelWriters::Exact(chan.downlink_gids()),
+                faults,
+            )?)
+        };
         // In one process the channel knows each node's writer before its hello.
-        chan.expect_writers(hosted.uplink_gids());
+        if let Some(h) = &hosted {
+            chan.expect_writers(h.uplink_gids());
+        }
         let mut result = chan.run(&ctx, stop, progress).await;
-        let feeds = hosted.feed_stats();
-        hosted.shutdown().await;
+        let feeds = hosted.as_ref().map(host::NodeHost::feed_stats).unwrap_or_default();
+        if let Some(h) = hosted {
+            h.shutdown().await;
+        }
         match &mut result {
             Ok((_, ts)) => ts.external_feeds = feeds,
             Err(Failure { partial: Some(p), .. }) => p.1.external_feeds = feeds,
@@ -125,6 +146,18 @@ pub fn run_channel(
     runtime()?.block_on(async {
         let ctx = dds::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
+        let mut opts = opts;
+        if opts.secret.is_none() {
+            let s = RunSecret::generate().map_err(|e| Ros2Error::Setup(e.to_string()))?;
+            tracing::warn!(
+                run = %run_id,
+                "no run secret given (--run-secret, {}): generated one; start the node processes with {}={}",
+                auth::SECRET_ENV,
+                auth::SECRET_ENV,
+                s.to_text()
+            );
+            opts.secret = Some(s);
+        }
         let mut chan = channel::ChannelSide::new(&ctx, sc.clone(), run_id, &opts)?;
         chan.set_sinks(sinks);
         chan.run(&ctx, stop, progress).await

@@ -63,6 +63,9 @@ pub struct Ros2Options {
     pub discovery: Discovery,
     /// The run id; None: a fresh one.
     pub run_id: Option<String>,
+    /// The run secret every node process must hold (`--run-secret`,
+    /// `V2X_RUN_SECRET`); None: a fresh one (in one process it never leaves it).
+    pub secret: Option<crate::RunSecret>,
     /// Fault injection for tests: this node stops answering from this instant on.
     pub stall: Option<(NodeId, SimTime)>,
     /// Fault injection for tests: every node loses the first copy of every n-th answer
@@ -72,6 +75,10 @@ pub struct Ros2Options {
     /// also gets a forged step (the next seq, from the channel's own writer, as a
     /// spoofing peer would send it); the run must end tainted or failed.
     pub forge: Option<(NodeId, SimTime)>,
+    /// Fault injection for tests: at its first step from this instant on, this node
+    /// also gets its previous step again after the new one (a captured step replayed,
+    /// its tag intact); the node must drop it and the results stay exact.
+    pub replay: Option<(NodeId, SimTime)>,
     /// Run the channel, the nodes and the DDS threads on this one CPU (the process's
     /// threads started by the run inherit it; the caller's mask is restored after).
     /// Measured: every DDS round trip hands a message between threads 4 times, and
@@ -91,9 +98,11 @@ impl Ros2Options {
             domain_id,
             discovery,
             run_id: None,
+            secret: None,
             stall: None,
             drop_every: None,
             forge: None,
+            replay: None,
             pin_cpu: None,
         }
     }
@@ -108,6 +117,9 @@ pub struct NodesOptions {
     pub discovery: Discovery,
     /// Join this run; None: the only run on the domain.
     pub run_id: Option<String>,
+    /// The run's secret: only a scenario, steps and heartbeats tagged with it are
+    /// taken, and this process's own messages are tagged with it.
+    pub secret: crate::RunSecret,
     /// How long to wait for the channel's scenario.
     pub start_timeout: Duration,
     /// Leave when the channel sent no heartbeat for this long.
@@ -115,6 +127,10 @@ pub struct NodesOptions {
     /// How this process admits the run once it knows the scenario (the memory its
     /// nodes need against what it may use); None: no check.
     pub admit: Option<v2x_core::budget::Admit>,
+    /// Fault injection for tests: an impostor that does not hold the run's secret
+    /// joins anyway (it takes any scenario and tags its messages with its own
+    /// secret), as a plain DDS peer that read the run id would.
+    pub impostor: bool,
 }
 
 impl std::fmt::Debug for NodesOptions {
@@ -123,9 +139,11 @@ impl std::fmt::Debug for NodesOptions {
             .field("domain_id", &self.domain_id)
             .field("discovery", &self.discovery)
             .field("run_id", &self.run_id)
+            .field("secret", &self.secret)
             .field("start_timeout", &self.start_timeout)
             .field("channel_timeout", &self.channel_timeout)
             .field("admit", &self.admit.as_ref().map(|_| "checked"))
+            .field("impostor", &self.impostor)
             .finish()
     }
 }

@@ -77,7 +77,8 @@ pub fn round_trip_us(
                 let _ = pong_pub.async_publish(m).await;
             }
         });
-        let ping = |k: u32| msgs::Heartbeat { run_id: String::new(), role: 0, nodes: vec![k], finished: false };
+        let ping =
+            |k: u32| msgs::Heartbeat { run_id: String::new(), role: 0, nodes: vec![k], finished: false, auth: vec![] };
         let stream = pong_sub.async_stream();
         futures::pin_mut!(stream);
         // Until both sides have matched (best effort: earlier messages are lost).

@@ -63,6 +63,11 @@ pub fn participant(gid: Gid) -> [u8; 12] {
     p
 }
 
+/// A writer's GID as hex, to name it in a message.
+pub fn gid_hex(gid: &Gid) -> String {
+    gid.as_bytes().iter().map(|b| format!("{b:02x}")).collect()
+}
+
 /// A fresh run id: 16 hex digits from the wall clock and the process id (a run id only
 /// has to tell concurrent runs on one domain apart; it never reaches the results).
 pub fn new_run_id() -> String {
@@ -119,6 +124,7 @@ pub fn hello(run_id: &str, id: NodeId) -> msgs::Uplink {
         tx: vec![],
         generated: vec![],
         states: vec![],
+        auth: vec![],
     }
 }
 
@@ -203,6 +209,7 @@ pub fn step_message(
         rx: Vec::new(),
         cbr: Vec::new(),
         sensed: Vec::new(),
+        auth: Vec::new(),
     };
     for (index, d) in (first..).zip(deliveries) {
         match d {

@@ -272,9 +272,11 @@ fn bench_processes(
     let exe = std::env::current_exe()?;
     let dir = std::env::temp_dir().join(format!("v2x-bench-{}-{domain}", std::process::id()));
     let disc = if discovery == Discovery::Subnet { "subnet" } else { "localhost" };
+    let secret = v2x_ros2::RunSecret::generate()?.to_text();
     let cmd = |args: &[String]| {
         let mut c = Command::new(&exe);
         c.args(args).arg("--discovery").arg(disc).env("ROS_DOMAIN_ID", domain.to_string());
+        c.env(v2x_ros2::auth::SECRET_ENV, &secret);
         c.stdout(Stdio::null()).stderr(Stdio::piped());
         c
     };

@@ -179,6 +179,11 @@ impl Config {
     /// Sections are checked in a fixed order (the first error of a file is always the
     /// same one), then what spans sections.
     pub fn validate(&self) -> Result<(), ConfigError> {
+        if i64::try_from(self.seed).is_err() {
+            // The scenario is written as TOML (scenario.toml, sweeps), whose integers are
+            // signed 64-bit: a larger seed could not be written back.
+            return Err(range_err("seed", self.seed, format!("0 to {} (TOML integers are signed 64-bit)", i64::MAX)));
+        }
         within("duration_s", self.duration_s, 0.001, 1e6)?;
         within("warmup_s", self.warmup_s, 0.0, self.duration_s)?;
         within("metrics.deadline_s", self.metrics.deadline_s, 0.001, 3600.0)?;

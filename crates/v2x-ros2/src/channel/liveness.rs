@@ -3,11 +3,13 @@
 //! `OnNodeLoss::Continue`, the node is marked down and the run goes on).
 
 use super::{ChannelSide, Sim};
+use crate::auth::RunKey;
 use crate::wire::{self, role};
 use crate::{OnNodeLoss, Pace, Ros2Error};
 use futures::StreamExt;
 use ros2_client::{Gid, Publisher, Subscription};
 use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use v2x_core::protocol::NodeId;
@@ -21,6 +23,8 @@ type Beats = Arc<Mutex<BTreeMap<[u8; 12], Instant>>>;
 /// The heartbeat tasks of a run and what they saw.
 pub(super) struct Liveness {
     beats: Beats,
+    /// Heartbeats of this run without a valid tag (dropped).
+    unauthenticated: Arc<AtomicU64>,
     finished: tokio::sync::watch::Sender<bool>,
     beat_task: tokio::task::JoinHandle<()>,
     watch_task: tokio::task::JoinHandle<()>,
@@ -32,12 +36,15 @@ impl Liveness {
         hb_pub: Publisher<msgs::Heartbeat>,
         hb_sub: Subscription<msgs::Heartbeat>,
         run_id: &str,
+        key: &RunKey,
     ) -> Liveness {
         let (finished, finished_rx) = tokio::sync::watch::channel(false);
-        let beat_task = tokio::spawn(beat(hb_pub, run_id.to_string(), finished_rx));
+        let beat_task = tokio::spawn(beat(hb_pub, run_id.to_string(), key.clone(), finished_rx));
         let beats: Beats = Arc::default();
-        let watch_task = tokio::spawn(watch_beats(hb_sub, run_id.to_string(), beats.clone()));
-        Liveness { beats, finished, beat_task, watch_task }
+        let unauthenticated = Arc::new(AtomicU64::new(0));
+        let watch_task =
+            tokio::spawn(watch_beats(hb_sub, run_id.to_string(), key.clone(), beats.clone(), unauthenticated.clone()));
+        Liveness { beats, unauthenticated, finished, beat_task, watch_task }
     }
 
     /// Whether the process of the writer `gid` sent a heartbeat within `within`.
@@ -45,6 +52,11 @@ impl Liveness {
         let Some(g) = gid else { return false };
         let p = wire::participant(g);
         self.beats.lock().is_ok_and(|b| b.get(&p).is_some_and(|t| t.elapsed() <= within))
+    }
+
+    /// Heartbeats of this run dropped so far for want of a valid tag.
+    pub(super) fn unauthenticated(&self) -> u64 {
+        self.unauthenticated.load(Ordering::Relaxed)
     }
 
     /// Say the run is over (three heartbeats that say so) and stop watching.
@@ -57,10 +69,25 @@ impl Liveness {
 
 /// The channel's heartbeat, every 200 ms, until `finished` turns true; then three more
 /// that say the run is over.
-async fn beat(pub_: Publisher<msgs::Heartbeat>, run_id: String, mut finished: tokio::sync::watch::Receiver<bool>) {
+async fn beat(
+    pub_: Publisher<msgs::Heartbeat>,
+    run_id: String,
+    key: RunKey,
+    mut finished: tokio::sync::watch::Receiver<bool>,
+) {
     let mut tick = tokio::time::interval(wire::HEARTBEAT_PERIOD);
-    let msg =
-        |done: bool| msgs::Heartbeat { run_id: run_id.clone(), role: role::CHANNEL, nodes: vec![], finished: done };
+    let gid = pub_.gid();
+    let msg = |done: bool| {
+        let mut m = msgs::Heartbeat {
+            run_id: run_id.clone(),
+            role: role::CHANNEL,
+            nodes: vec![],
+            finished: done,
+            auth: vec![],
+        };
+        key.seal(&mut m, &gid);
+        m
+    };
     loop {
         tokio::select! {
             _ = tick.tick() => { let _ = pub_.publish(msg(false)); }
@@ -74,12 +101,25 @@ async fn beat(pub_: Publisher<msgs::Heartbeat>, run_id: String, mut finished: to
 }
 
 /// Record the heartbeats of this run's node processes.
-async fn watch_beats(sub: Subscription<msgs::Heartbeat>, run_id: String, beats: Beats) {
+async fn watch_beats(
+    sub: Subscription<msgs::Heartbeat>,
+    run_id: String,
+    key: RunKey,
+    beats: Beats,
+    unauthenticated: Arc<AtomicU64>,
+) {
     let stream = sub.async_stream();
     futures::pin_mut!(stream);
     while let Some(item) = stream.next().await {
-        if let Ok((hb, info)) = item {
+        if let Ok((mut hb, info)) = item {
             if hb.run_id == run_id && hb.role == role::NODES {
+                if !key.verify(&mut hb, &info.publisher_gid()) {
+                    let n = unauthenticated.fetch_add(1, Ordering::Relaxed) + 1;
+                    if wire::noisy(n) {
+                        tracing::warn!(run = %run_id, writer = ?info.publisher_gid(), "heartbeat without this run's tag dropped ({n} so far): a process without the run secret");
+                    }
+                    continue;
+                }
                 if let Ok(mut b) = beats.lock() {
                     b.insert(wire::participant(info.publisher_gid()), Instant::now());
                 }

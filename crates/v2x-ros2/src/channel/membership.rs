@@ -33,6 +33,9 @@ impl ChannelSide {
         let first_pose = Duration::from_secs_f64(self.sc.external.first_pose_timeout_s);
         let (emulated_by, external_by) = (t0 + self.opts.start_timeout, t0 + first_pose);
         loop {
+            if let Some(e) = self.conflict.take() {
+                return Err(e);
+            }
             let missing: Vec<NodeId> =
                 (0..n).filter(|&i| self.peers[i as usize].gid.is_none() || !self.node_alive(live, i)).collect();
             if missing.is_empty() {
@@ -54,7 +57,7 @@ impl ChannelSide {
             let next = if externals.is_empty() { emulated_by } else { emulated_by.min(external_by) };
             let left = next.saturating_duration_since(now).min(Duration::from_millis(100));
             match tokio::time::timeout(left, up_stream.next()).await {
-                Ok(Some(Ok((m, info)))) => self.hello(&m, info.publisher_gid(), false, stats).await,
+                Ok(Some(Ok((mut m, info)))) => self.hello(&mut m, info.publisher_gid(), false, stats).await,
                 Ok(Some(Err(_))) => stats.malformed += 1,
                 Ok(None) => return Ok(()),
                 Err(_) => {}
@@ -83,8 +86,11 @@ impl ChannelSide {
     }
 
     /// A hello (or a late one, once running): bind the node to the hello's writer, or
-    /// refuse it on `/v2x/membership` saying why.
-    pub(super) async fn hello(&mut self, m: &msgs::Uplink, gid: Gid, running: bool, stats: &mut TransportStats) {
+    /// refuse it on `/v2x/membership` saying why. A hello without this run's tag is
+    /// dropped and counted (its sender could not read a refusal it cannot verify); two
+    /// tagged hellos for one node from different writers are a conflict that ends the
+    /// run, tainted, naming both (`self.conflict`).
+    pub(super) async fn hello(&mut self, m: &mut msgs::Uplink, gid: Gid, running: bool, stats: &mut TransportStats) {
         if m.kind != 0 {
             return;
         }
@@ -96,6 +102,19 @@ impl ChannelSide {
                     m.node,
                     m.run_id,
                     self.run_id
+                );
+            }
+            return;
+        }
+        if !self.key.verify(m, &gid) {
+            stats.unauthenticated += 1;
+            if wire::noisy(stats.unauthenticated) {
+                tracing::warn!(
+                    run = %self.run_id,
+                    "announcement of node {} from writer {} dropped: not tagged with this run's secret ({} unauthenticated messages so far)",
+                    m.node,
+                    wire::gid_hex(&gid),
+                    stats.unauthenticated
                 );
             }
             return;
@@ -115,7 +134,23 @@ impl ChannelSide {
             }
             Some(p) => match p.gid {
                 Some(g) if g == gid => None,
-                Some(_) => Some(format!("{} is already hosted by another process", p.name)),
+                Some(g) => {
+                    // Both hold the run's secret: no first come, first served.
+                    stats.membership_conflicts += 1;
+                    let e = Ros2Error::Conflict {
+                        run_id: self.run_id.clone(),
+                        node: p.name.clone(),
+                        first: wire::gid_hex(&g),
+                        second: wire::gid_hex(&gid),
+                    };
+                    tracing::error!("{e}");
+                    self.conflict.get_or_insert(e);
+                    Some(format!(
+                        "{} is already hosted by another process that holds the run secret (writer {}): a conflict, the run ends tainted",
+                        p.name,
+                        wire::gid_hex(&g)
+                    ))
+                }
                 None if running => Some(format!("{} announced itself after the run started", p.name)),
                 None => None,
             },
@@ -124,12 +159,14 @@ impl ChannelSide {
             Some(reason) => {
                 stats.refused += 1;
                 tracing::warn!(run = %self.run_id, "announcement refused: {reason}");
-                let msg = msgs::Membership {
+                let mut msg = msgs::Membership {
                     run_id: self.run_id.clone(),
                     node: m.node,
                     writer: gid.as_bytes()[..16].to_vec(),
                     reason,
+                    auth: vec![],
                 };
+                self.key.seal(&mut msg, &self.ends.membership_pub.gid());
                 let _ = self.ends.membership_pub.async_publish(msg).await;
             }
             None => {
@@ -143,7 +180,7 @@ impl ChannelSide {
     }
 
     /// The node id of an uplink if it comes from that node's own writer, for this run.
-    pub(super) fn accept_writer(&self, m: &msgs::Uplink, gid: Gid, stats: &mut TransportStats) -> Option<NodeId> {
+    pub(super) fn accept_writer(&self, m: &mut msgs::Uplink, gid: Gid, stats: &mut TransportStats) -> Option<NodeId> {
         let Some(p) = self.peers.get(m.node as usize) else {
             stats.unknown_node += 1;
             if wire::noisy(stats.unknown_node) {
@@ -168,6 +205,18 @@ impl ChannelSide {
         }
         if m.run_id != self.run_id {
             stats.other_run += 1;
+            return None;
+        }
+        if !self.key.verify(m, &gid) {
+            // The node's own writer, without the tag: a forger spoofing its GID.
+            stats.unauthenticated += 1;
+            if wire::noisy(stats.unauthenticated) {
+                tracing::warn!(
+                    "uplink claiming to be {} without this run's tag dropped ({} unauthenticated messages so far)",
+                    p.name,
+                    stats.unauthenticated
+                );
+            }
             return None;
         }
         Some(m.node)

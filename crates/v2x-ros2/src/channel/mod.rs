@@ -11,6 +11,7 @@ mod liveness;
 mod membership;
 mod pacing;
 
+use crate::auth::{RunKey, RunSecret};
 use crate::wire::{self, kind};
 use crate::{Failure, Pace, Ros2Error, Ros2Options, TransportStats};
 use endpoints::Endpoints;
@@ -98,6 +99,10 @@ pub(super) struct ChannelSide {
     ends: Endpoints,
     /// The deliveries of the step message being built (its memory reused).
     deliveries: Vec<v2x_core::protocol::Downlink>,
+    /// Tags and checks every protocol message of this run.
+    key: RunKey,
+    /// Two processes holding the run's secret claimed one node: the run ends, tainted.
+    conflict: Option<Ros2Error>,
 }
 
 impl ChannelSide {
@@ -109,6 +114,10 @@ impl ChannelSide {
         opts: &Ros2Options,
     ) -> Result<ChannelSide, Ros2Error> {
         let ends = Endpoints::new(ctx, &sc, opts)?;
+        let key = match &opts.secret {
+            Some(s) => s.key(&run_id),
+            None => RunSecret::generate().map_err(|e| Ros2Error::Setup(e.to_string()))?.key(&run_id),
+        };
         let peers: Vec<Peer> = (0..sc.nodes())
             .map(|id| Peer {
                 name: sc.node_name(id),
@@ -131,6 +140,8 @@ impl ChannelSide {
             sinks: Sinks::default(),
             ends,
             deliveries: Vec::new(),
+            key,
+            conflict: None,
         })
     }
 
@@ -165,16 +176,18 @@ impl ChannelSide {
         else {
             return Err(Ros2Error::Setup("the channel side runs once".into()).into());
         };
-        let live = Liveness::start(hb_pub, hb_sub, &self.run_id);
+        let live = Liveness::start(hb_pub, hb_sub, &self.run_id, &self.key);
         let config_json =
             serde_json::to_string(self.sc.config()).map_err(|e| Ros2Error::Setup(format!("scenario: {e}")))?;
-        let announce = msgs::Scenario {
+        let mut announce = msgs::Scenario {
             run_id: self.run_id.clone(),
             version: env!("CARGO_PKG_VERSION").to_string(),
             config_json,
             vehicles: self.sc.vehicles,
             rsus: self.sc.rsus,
+            auth: vec![],
         };
+        self.key.seal(&mut announce, &self.ends.scenario_pub.gid());
         let _ = self.ends.scenario_pub.async_publish(announce).await;
         tracing::info!(run = %self.run_id, nodes = self.sc.nodes(), "scenario published; waiting for the nodes");
         let up_stream = up_sub.async_stream();
@@ -317,6 +330,12 @@ impl ChannelSide {
             round.retain(|id| !peers[id as usize].down);
             sent.retain(|&id| !peers[id as usize].down);
         }
+        if let Some(e) = self.conflict.take() {
+            out.fail(e);
+            out.tainted_stop = true;
+            out.reached = t;
+            return false;
+        }
         if stats.answers_to_unsent_steps > 0 || self.peers.iter().any(|p| p.anomalies_reported > 0) {
             // A node acted on a forged step: nothing after this instant can be trusted.
             // End here, tainted (exit 4), with the outputs so far.
@@ -357,19 +376,30 @@ impl ChannelSide {
     /// Send the steps of a round, showing the frames they carry to `/rx` listeners.
     async fn send_round(&mut self, sim: &mut Sim, round: &Round) {
         for (t, id) in round.steps().collect::<Vec<_>>() {
+            let replayed = match self.opts.replay {
+                Some((n, at)) if n == id && t >= at => {
+                    self.opts.replay = None;
+                    self.peers[id as usize].last_downlink.clone()
+                }
+                _ => None,
+            };
             let msg = self.step_message(&mut sim.coord, id, kind::STEP, t);
             self.listeners.show(id as usize, &msg.rx, &self.ends.rx_pubs).await;
             let forged = match self.opts.forge {
                 Some((n, at)) if n == id && t >= at => {
                     self.opts.forge = None;
-                    Some(msgs::Downlink {
+                    // Tagged: the forger of this fault holds the run's key, as a
+                    // compromised node process would; the protocol must still catch it.
+                    let mut f = msgs::Downlink {
                         seq: msg.seq + 1,
                         tx_events: vec![],
                         rx: vec![],
                         cbr: vec![],
                         sensed: vec![],
                         ..msg.clone()
-                    })
+                    };
+                    self.key.seal(&mut f, &self.ends.down_pubs[id as usize].gid());
+                    Some(f)
                 }
                 _ => None,
             };
@@ -377,6 +407,10 @@ impl ChannelSide {
             if let Some(f) = forged {
                 tracing::warn!(node = id, "fault injection: a forged step {} sent", f.seq);
                 let _ = self.ends.down_pubs[id as usize].publish(f);
+            }
+            if let Some(old) = replayed {
+                tracing::warn!(node = id, "fault injection: step {} replayed", old.seq);
+                let _ = self.ends.down_pubs[id as usize].publish(old);
             }
         }
     }
@@ -427,7 +461,8 @@ impl ChannelSide {
             p.seq += 1;
         }
         let first = coord.swap_deliveries(id, &mut self.deliveries);
-        let m = wire::step_message(&self.run_id, id, p.seq, k, t, first, &self.deliveries);
+        let mut m = wire::step_message(&self.run_id, id, p.seq, k, t, first, &self.deliveries);
+        self.key.seal(&mut m, &self.ends.down_pubs[id as usize].gid());
         p.last_downlink = Some(m.clone());
         m
     }
@@ -508,7 +543,8 @@ impl ChannelSide {
         stats.answers = st.answers;
         stats.forged_downlinks = self.peers.iter().map(|p| u64::from(p.forged_reported)).sum();
         stats.node_anomalies = self.peers.iter().map(|p| u64::from(p.anomalies_reported)).sum();
-        stats.tainted = stats.node_anomalies > 0 || stats.answers_to_unsent_steps > 0;
+        stats.unauthenticated += live.unauthenticated();
+        stats.tainted = stats.node_anomalies > 0 || stats.answers_to_unsent_steps > 0 || stats.membership_conflicts > 0;
         let _ = self.ends.clock_pub.async_publish(msgs::Clock { clock: final_t.into() }).await;
         live.finish().await;
         for &(id, at) in &out.lost {
@@ -575,7 +611,7 @@ impl ChannelSide {
                 Ok(None) => return None,
                 Err(_) => continue,
             };
-            let (m, info) = match item {
+            let (mut m, info) = match item {
                 Ok(x) => x,
                 Err(e) => {
                     stats.malformed += 1;
@@ -587,10 +623,10 @@ impl ChannelSide {
             };
             if m.kind == 0 {
                 // A hello: a late one from a node of ours, or a process trying to join.
-                self.hello(&m, info.publisher_gid(), true, stats).await;
+                self.hello(&mut m, info.publisher_gid(), true, stats).await;
                 continue;
             }
-            let Some(id) = self.accept_writer(&m, info.publisher_gid(), stats) else { continue };
+            let Some(id) = self.accept_writer(&mut m, info.publisher_gid(), stats) else { continue };
             if self.take_answer(coord, id, &m, wanted, stats) {
                 missing -= 1;
             }

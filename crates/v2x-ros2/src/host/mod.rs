@@ -8,6 +8,7 @@ mod task;
 pub(crate) use remote::run_remote;
 use task::{node_task, ExternalEnds, NodeEnds};
 
+use crate::auth::RunKey;
 use crate::dds;
 use crate::external::{self, FeedStats, SharedFeed};
 use crate::wire::{self, role};
@@ -79,6 +80,7 @@ impl NodeHost {
         ctx: &Context,
         sc: Arc<Scenario>,
         run_id: String,
+        key: &RunKey,
         ids: &[NodeId],
         chan: ChannelWriters,
         faults: Faults,
@@ -139,6 +141,7 @@ impl NodeHost {
             };
             let ends = NodeEnds {
                 run_id: run_id.clone(),
+                key: key.clone(),
                 up,
                 state_pub,
                 chan: chan.clone(),
@@ -156,7 +159,7 @@ impl NodeHost {
         let Some(beat_pub) = beat_pub else {
             return Err(Ros2Error::Setup("a node host needs at least one node".into()));
         };
-        let beat_task = tokio::spawn(beat(beat_pub, run_id, ids.to_vec(), shutdown_rx.clone()));
+        let beat_task = tokio::spawn(beat(beat_pub, run_id, key.clone(), ids.to_vec(), shutdown_rx.clone()));
         let listen_task = tokio::spawn(refresh_listeners(ctx.clone(), listeners, shutdown_rx));
         Ok(NodeHost {
             tasks,
@@ -206,11 +209,13 @@ impl NodeHost {
 async fn beat(
     pub_: Publisher<msgs::Heartbeat>,
     run_id: String,
+    key: RunKey,
     nodes: Vec<NodeId>,
     mut shutdown: tokio::sync::watch::Receiver<bool>,
 ) {
     let mut tick = tokio::time::interval(wire::HEARTBEAT_PERIOD);
-    let msg = msgs::Heartbeat { run_id, role: role::NODES, nodes, finished: false };
+    let mut msg = msgs::Heartbeat { run_id, role: role::NODES, nodes, finished: false, auth: vec![] };
+    key.seal(&mut msg, &pub_.gid());
     loop {
         tokio::select! {
             _ = tick.tick() => { let _ = pub_.publish(msg.clone()); }

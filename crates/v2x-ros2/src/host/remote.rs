@@ -3,6 +3,7 @@
 //! stops, or refuses one of its nodes.
 
 use super::{ChannelWriters, Faults, NodeHost};
+use crate::auth::RunKey;
 use crate::dds;
 use crate::wire::{self, role};
 use crate::{setup, IdSpec, NodesOptions, NodesReport, Ros2Error};
@@ -66,16 +67,29 @@ pub(crate) async fn run_remote(
     let names = wire::name_list(&sc, ids.iter().copied());
     tracing::info!(run = %run_id, "joining with {names}");
     let chan = ChannelWriters::Participant(wire::participant(seen.writer));
-    let mut host = NodeHost::start(&ctx, sc.clone(), run_id.clone(), &ids, chan.clone(), Faults::default())?;
+    let key = opts.secret.key(&run_id);
+    let mut host = NodeHost::start(&ctx, sc.clone(), run_id.clone(), &key, &ids, chan.clone(), Faults::default())?;
 
-    let outcome = serve(&mut host, &mb_sub, &hb_sub, &run_id, &sc, &names, &chan, &opts, &stop).await;
+    let ctx_run = RunCtx { run_id: &run_id, key: &key, sc: &sc, names: &names, chan: &chan };
+    let outcome = serve(&mut host, &mb_sub, &hb_sub, &ctx_run, &opts, &stop).await;
     host.shutdown().await;
     // The streams, then the subscriptions, then the host node drop, in that order.
     outcome.map(|finished| NodesReport { run_id, nodes: names, finished })
 }
 
-/// The scenario to join: the one of `--run-id`, or the only run on the domain (None:
-/// stopped by a signal first).
+/// What `serve` knows of the run it joined.
+struct RunCtx<'a> {
+    run_id: &'a str,
+    key: &'a RunKey,
+    sc: &'a Scenario,
+    names: &'a str,
+    chan: &'a ChannelWriters,
+}
+
+/// The scenario to join: the one of `--run-id`, or the only run on the domain, among
+/// the scenarios tagged with this process's run secret; a scenario without the tag
+/// (a forger that copied the run id, or a run with another secret) is dropped and
+/// counted (None: stopped by a signal first).
 async fn find_run(
     sc_sub: &Subscription<msgs::Scenario>,
     opts: &NodesOptions,
@@ -86,6 +100,7 @@ async fn find_run(
     let deadline = Instant::now() + opts.start_timeout;
     let mut runs: BTreeMap<String, Seen> = BTreeMap::new();
     let mut settle: Option<Instant> = None;
+    let mut refused: BTreeMap<String, u64> = BTreeMap::new();
     loop {
         if stop.load(Ordering::Relaxed) {
             return Ok(None);
@@ -96,6 +111,9 @@ async fn find_run(
         }
         let until = settle.unwrap_or(deadline).min(Instant::now() + Duration::from_millis(100));
         if Instant::now() >= deadline && settle.is_none() {
+            if !refused.is_empty() {
+                return Err(unauthenticated(&refused, opts));
+            }
             return Err(Ros2Error::NoScenario {
                 run_id: opts.run_id.clone(),
                 domain: opts.domain_id,
@@ -103,8 +121,19 @@ async fn find_run(
             });
         }
         match tokio::time::timeout(until.saturating_duration_since(Instant::now()), stream.next()).await {
-            Ok(Some(Ok((m, info)))) => {
+            Ok(Some(Ok((mut m, info)))) => {
                 if opts.run_id.as_ref().is_some_and(|r| *r != m.run_id) {
+                    continue;
+                }
+                if !opts.impostor && !opts.secret.key(&m.run_id).verify(&mut m, &info.publisher_gid()) {
+                    let n = refused.entry(m.run_id.clone()).or_default();
+                    *n += 1;
+                    tracing::warn!(
+                        "scenario of run {} from writer {} dropped: not tagged with this process's run secret (fingerprint {})",
+                        m.run_id,
+                        wire::gid_hex(&info.publisher_gid()),
+                        opts.secret.fingerprint()
+                    );
                     continue;
                 }
                 let found = m.run_id.clone();
@@ -125,6 +154,7 @@ async fn find_run(
     }
     match runs.into_values().next() {
         Some(s) => Ok(Some(s)),
+        None if !refused.is_empty() => Err(unauthenticated(&refused, opts)),
         None => Err(Ros2Error::NoScenario {
             run_id: opts.run_id.clone(),
             domain: opts.domain_id,
@@ -133,20 +163,27 @@ async fn find_run(
     }
 }
 
+/// Only scenarios without this secret's tag were seen.
+fn unauthenticated(refused: &BTreeMap<String, u64>, opts: &NodesOptions) -> Ros2Error {
+    Ros2Error::Unauthenticated {
+        count: refused.values().sum(),
+        runs: refused.keys().cloned().collect::<Vec<_>>().join(", "),
+        domain: opts.domain_id,
+        fingerprint: opts.secret.fingerprint(),
+    }
+}
+
 /// Serve until the run is over (Ok(true) when every node answered its end), the
 /// channel stops, refuses one of ours, or we are told to go (Ok(false)).
-#[allow(clippy::too_many_arguments)] // The run's context, borrowed apart.
 async fn serve(
     host: &mut NodeHost,
     mb_sub: &Subscription<msgs::Membership>,
     hb_sub: &Subscription<msgs::Heartbeat>,
-    run_id: &str,
-    sc: &Scenario,
-    names: &str,
-    chan: &ChannelWriters,
+    run: &RunCtx<'_>,
     opts: &NodesOptions,
     stop: &AtomicBool,
 ) -> Result<bool, Ros2Error> {
+    let RunCtx { run_id, key, sc, names, chan } = *run;
     let writers: BTreeSet<Vec<u8>> = host.uplink_gids().iter().map(|g| g.as_bytes()[..16].to_vec()).collect();
     let mb_stream = mb_sub.async_stream();
     futures::pin_mut!(mb_stream);
@@ -175,15 +212,15 @@ async fn serve(
                 }
             }
             Some(item) = mb_stream.next() => {
-                if let Ok((m, info)) = item {
-                    if m.run_id == run_id && writers.contains(&m.writer) && chan.accepts(0, info.publisher_gid()) {
+                if let Ok((mut m, info)) = item {
+                    if m.run_id == run_id && writers.contains(&m.writer) && chan.accepts(0, info.publisher_gid()) && key.verify(&mut m, &info.publisher_gid()) {
                         break Err(Ros2Error::Refused { run_id: run_id.to_string(), node: sc.node_name(m.node), reason: m.reason });
                     }
                 }
             }
             Some(item) = hb_stream.next() => {
-                if let Ok((hb, info)) = item {
-                    if hb.run_id == run_id && hb.role == role::CHANNEL && chan.accepts(0, info.publisher_gid()) {
+                if let Ok((mut hb, info)) = item {
+                    if hb.run_id == run_id && hb.role == role::CHANNEL && chan.accepts(0, info.publisher_gid()) && key.verify(&mut hb, &info.publisher_gid()) {
                         last_beat = Instant::now();
                         if hb.finished {
                             if !host.started() {

@@ -5,6 +5,7 @@
 //! different steps with one seq are reported as an anomaly (a forgery).
 
 use super::{ChannelWriters, Listeners};
+use crate::auth::RunKey;
 use crate::external::SharedFeed;
 use crate::wire::{self, kind};
 use futures::StreamExt;
@@ -25,6 +26,8 @@ use v2x_msgs as msgs;
 /// wants for a clean shutdown).
 pub(super) struct NodeEnds {
     pub(super) run_id: String,
+    /// Tags this node's hellos and answers, checks its steps.
+    pub(super) key: RunKey,
     pub(super) up: Publisher<msgs::Uplink>,
     pub(super) state_pub: Publisher<msgs::NodeState>,
     /// Whose steps it accepts.
@@ -186,7 +189,9 @@ impl Task {
                 _ = shutdown.changed() => break,
                 _ = hello.tick(), if self.last_seq == 0 => {
                     if self.may_announce() {
-                        let _ = self.ends.up.async_publish(wire::hello(&self.ends.run_id, self.id)).await;
+                        let mut h = wire::hello(&self.ends.run_id, self.id);
+                        self.ends.key.seal(&mut h, &self.ends.up.gid());
+                        let _ = self.ends.up.async_publish(h).await;
                     }
                     continue;
                 }
@@ -244,7 +249,7 @@ impl Task {
     }
 
     /// A downlink for this run, from the channel's writer, for this node; else None.
-    fn accept(&mut self, d: msgs::Downlink, writer: ros2_client::Gid) -> Option<msgs::Downlink> {
+    fn accept(&mut self, mut d: msgs::Downlink, writer: ros2_client::Gid) -> Option<msgs::Downlink> {
         if d.run_id != self.ends.run_id {
             // A step of another run on this domain.
             self.other_runs += 1;
@@ -259,6 +264,13 @@ impl Task {
         }
         if d.node != self.id {
             self.dropped(format_args!("downlink for node {} on this node's topic", d.node));
+            return None;
+        }
+        if !self.ends.key.verify(&mut d, &writer) {
+            self.dropped(format_args!(
+                "downlink step {} without this run's tag (a forger spoofing the channel's writer)",
+                d.seq
+            ));
             return None;
         }
         Some(d)
@@ -283,6 +295,7 @@ impl Task {
             let counts = self.counts();
             if let Some(a) = &mut self.last_answer {
                 (a.forged_downlinks, a.anomalies) = counts;
+                self.ends.key.seal(a, &self.ends.up.gid());
                 let _ = self.ends.up.async_publish(a.clone()).await;
             }
             return;
@@ -342,6 +355,7 @@ impl Task {
         let (mut a, user_states) =
             wire::answer(&self.ends.run_id, id, d.seq, t, answer.uplinks, answer.ready, &mut self.kin);
         (a.forged_downlinks, a.anomalies) = self.counts();
+        self.ends.key.seal(&mut a, &self.ends.up.gid());
         if d.kind == kind::END {
             // Told before the answer goes out: the channel can end the run (and say so
             // in its heartbeat) as soon as it has every answer.
