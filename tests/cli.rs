@@ -174,3 +174,45 @@ fn outputs_that_cannot_be_written_leave_no_temporary_files() {
         .collect();
     assert!(left.is_empty(), "temporary files left: {left:?}");
 }
+
+#[test]
+fn a_second_signal_aborts_with_its_own_code_and_the_folder_says_so() {
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("out");
+    // An earlier run's outputs in the folder.
+    let o = command()
+        .args(["run", "--transport", "direct", "--quiet", "--duration", "3", "--seed", "7", "--record", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(!out.join("INCOMPLETE").exists(), "a finished run leaves no marker");
+    let child = command()
+        .args(["run", "--transport", "direct", "--quiet", "--vehicles", "500", "--radius", "500"])
+        .args(["--duration", "600", "--seed", "8", "--record", "--out"])
+        .arg(&out)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let pid = child.id().to_string();
+    std::process::Command::new("kill").args(["-INT", &pid]).status().unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(50));
+    std::process::Command::new("kill").args(["-INT", &pid]).status().unwrap();
+    let o = child.wait_with_output().unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(131), "{e}");
+    assert!(e.contains("aborted by a second signal: outputs not written"), "{e}");
+    let note = std::fs::read_to_string(out.join("INCOMPLETE")).unwrap();
+    assert!(note.contains("aborted by a second signal") && note.contains("none is this run's result"), "{note}");
+    // The recording under way is never left under its final name.
+    assert!(!out.join("bag/v2x_0.mcap").exists() && !out.join("bag/metadata.yaml").exists());
+    // A later run that finishes removes the marker.
+    let o = command()
+        .args(["run", "--transport", "direct", "--quiet", "--duration", "3", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(!out.join("INCOMPLETE").exists());
+}

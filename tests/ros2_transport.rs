@@ -304,3 +304,34 @@ fn a_scenario_without_nodes_exits_as_on_the_direct_transport() {
     assert!(String::from_utf8_lossy(&ro.stderr).contains("nothing was measured"));
     assert_eq!(science(summary(&r)), science(summary(&x)));
 }
+
+#[test]
+fn a_waiting_observer_sees_every_statistic_from_the_first_to_the_final() {
+    if !common::inside_lo_netns("a_waiting_observer_sees_every_statistic_from_the_first_to_the_final") {
+        return;
+    }
+    // The observer subscribes first; --start-delay gives DDS time to match it before
+    // t = 0, and the final statistics at the end go out live too (as in a recording).
+    let d = tempfile::tempdir().unwrap();
+    let echo =
+        common::spawn(common::v2x_on(191, &["echo", "/v2x/channel/stats", "--count", "1000", "--timeout", "20"]));
+    std::thread::sleep(Duration::from_millis(500));
+    let args = ["run", "--vehicles", "4", "--duration", "3", "--pace", "2", "--start-delay", "2", "--quiet", "--out"];
+    let mut run = common::v2x_on(191, &args);
+    run.arg(d.path());
+    let r = common::finish(common::spawn(run), Duration::from_secs(60));
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let e = common::finish(echo, Duration::from_secs(40));
+    let stamps: Vec<f64> = String::from_utf8_lossy(&e.stdout)
+        .lines()
+        .map(|l| {
+            let v: serde_json::Value = serde_json::from_str(l).unwrap();
+            v["stamp"]["sec"].as_f64().unwrap() + v["stamp"]["nanosec"].as_f64().unwrap() * 1e-9
+        })
+        .collect();
+    assert!(stamps.len() >= 30, "{stamps:?} {}", String::from_utf8_lossy(&e.stderr));
+    // One at the first instant of each 100 ms from 0.1 s on, then the end.
+    assert!((0.1..0.2).contains(&stamps[0]), "the first statistics arrived: {stamps:?}");
+    assert!((stamps[stamps.len() - 1] - 3.0).abs() < 1e-9, "the final statistics (3 s) arrived: {stamps:?}");
+    assert_eq!(stamps.len(), 30, "every 100 ms and the end, once: {stamps:?}");
+}

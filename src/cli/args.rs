@@ -119,6 +119,11 @@ pub(crate) struct Ros2Args {
     /// ros2: how long the channel waits for every node to announce itself [s].
     #[arg(long, default_value_t = 30.0)]
     pub(crate) start_timeout: f64,
+    /// ros2, paced runs: wait this long once every node is here before t = 0, so that
+    /// subscribers already waiting (echo, a viewer, a logger) are matched and miss
+    /// nothing [s].
+    #[arg(long, default_value_t = 0.0)]
+    pub(crate) start_delay: f64,
     /// ros2: a node whose process sent no heartbeat for this long is lost [s].
     #[arg(long, default_value_t = 2.0)]
     pub(crate) loss_timeout: f64,
@@ -194,6 +199,14 @@ impl Ros2Args {
         let mut o = Ros2Options::new(pace, domain_id, discovery_from(self.discovery, env_discovery));
         o.node_timeout = secs("--node-timeout", self.node_timeout, 3600.0)?;
         o.start_timeout = secs("--start-timeout", self.start_timeout, 3600.0)?;
+        if self.start_delay != 0.0 {
+            o.start_delay = secs("--start-delay", self.start_delay, 3600.0)?;
+            if pace == Pace::Max {
+                bail!(
+                    "--start-delay needs a paced run (--pace realtime or a factor): at --pace max nobody watches live"
+                );
+            }
+        }
         // The channel's own start timeout covers waiting for nodes; this covers a hang
         // inside DDS before it can run.
         let first_pose = if sc.vehicles > sc.emulated { sc.external.first_pose_timeout_s } else { 0.0 };

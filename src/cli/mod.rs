@@ -115,14 +115,24 @@ pub(crate) fn main() {
     }
 }
 
+/// Exit code of a run aborted by a second signal (a first one ends it cleanly: 130).
+pub(crate) const EXIT_ABORTED: i32 = 131;
+
 /// SIGINT, SIGTERM and SIGHUP end a run cleanly (outputs so far, marked partial); a
-/// second signal aborts.
+/// second signal aborts at once with [`EXIT_ABORTED`], its output folders marked
+/// `INCOMPLETE` (a recording left as `v2x_0.mcap.part`, never under its final name).
 pub(crate) fn stop_on_signals(what: &'static str) -> Arc<AtomicBool> {
     let stop = Arc::new(AtomicBool::new(false));
     let s = stop.clone();
     let _ = ctrlc::set_handler(move || {
         if s.swap(true, Ordering::SeqCst) {
-            std::process::exit(130);
+            let dirs = v2x_emu::lab::output::mark_aborted("aborted by a second signal");
+            let marked: Vec<String> = dirs.iter().map(|d| d.join("INCOMPLETE").display().to_string()).collect();
+            eprintln!(
+                "\naborted by a second signal: outputs not written{}",
+                if marked.is_empty() { String::new() } else { format!(" ({} says so)", marked.join(", ")) }
+            );
+            std::process::exit(EXIT_ABORTED);
         }
         eprintln!("\ninterrupted: {what} (signal again to abort)");
     });

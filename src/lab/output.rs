@@ -353,8 +353,18 @@ pub const OUTPUT_FILES: [&str; 8] = [
     v2x_record::inputs::RECORD_FILE,
 ];
 
-/// Check before a run that `dir` can take its outputs: create it, and write and remove a
-/// probe file, so that a bad `--out` fails at once rather than after the run.
+/// Marks an output folder whose run has not finished: written by [`prepare_dir`] before
+/// the run, removed by [`commit`] once every output is in place. While it is there, the
+/// other files of the folder are an earlier run's or incomplete, and it says which run
+/// was writing and, if it was aborted, how.
+pub const INCOMPLETE_FILE: &str = "INCOMPLETE";
+
+/// The output folders of this process's run, for [`mark_aborted`].
+static PREPARED: std::sync::Mutex<Vec<std::path::PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// Check before a run that `dir` can take its outputs (create it, write a probe file),
+/// so that a bad `--out` fails at once rather than after the run, and mark it
+/// [`INCOMPLETE_FILE`] until the run's outputs are in place.
 pub fn prepare_dir(dir: &Path) -> anyhow::Result<()> {
     use anyhow::Context;
     if dir.exists() && !dir.is_dir() {
@@ -364,7 +374,29 @@ pub fn prepare_dir(dir: &Path) -> anyhow::Result<()> {
     let probe = dir.join(format!(".v2x-emu-probe-{}", std::process::id()));
     std::fs::write(&probe, b"").with_context(|| format!("--out {}: cannot write there", dir.display()))?;
     let _ = std::fs::remove_file(probe);
+    let note = format!(
+        "a v2x-emu run (pid {}) is writing into this folder and has not finished: until it does, the other files here are an earlier run's or incomplete\n",
+        std::process::id()
+    );
+    std::fs::write(dir.join(INCOMPLETE_FILE), note)
+        .with_context(|| format!("--out {}: cannot write there", dir.display()))?;
+    if let Ok(mut p) = PREPARED.lock() {
+        p.push(dir.to_path_buf());
+    }
     Ok(())
+}
+
+/// The run was aborted before its outputs were written (a second signal): say so in the
+/// [`INCOMPLETE_FILE`] of every folder it prepared; returns those folders.
+pub fn mark_aborted(how: &str) -> Vec<std::path::PathBuf> {
+    let dirs = PREPARED.lock().map(|p| p.clone()).unwrap_or_default();
+    for d in &dirs {
+        let _ = std::fs::write(
+            d.join(INCOMPLETE_FILE),
+            format!("a v2x-emu run (pid {}) was {how} before it wrote its outputs: the other files here are an earlier run's or incomplete, and none is this run's result\n", std::process::id()),
+        );
+    }
+    dirs
 }
 
 /// The step of `delay_cdf.csv`: 1 ms, or coarser for deadlines over 1 s so that the
@@ -438,7 +470,12 @@ pub fn commit(dir: &Path, mut files: Vec<(&'static str, Vec<u8>)>, streamed: &[&
     for name in names {
         std::fs::rename(tmp(name), dir.join(name)).with_context(|| format!("writing {}", dir.join(name).display()))?;
     }
-    Ok(())
+    match std::fs::remove_file(dir.join(INCOMPLETE_FILE)) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+            Err(e).with_context(|| format!("removing {}", dir.join(INCOMPLETE_FILE).display()))
+        }
+        _ => Ok(()),
+    }
 }
 
 /// Write `rows` as CSV to `name`'s temporary file in `dir`, row by row (a long run's

@@ -53,6 +53,9 @@ pub struct Ros2Options {
     pub node_timeout: Duration,
     /// How long the channel waits for every node to announce itself.
     pub start_timeout: Duration,
+    /// Paced runs: wall time between every node being here and t = 0, so that
+    /// subscribers already waiting are matched and miss nothing.
+    pub start_delay: Duration,
     /// A node whose process sent no heartbeat for this long is lost.
     pub loss_timeout: Duration,
     /// What a lost node does to the run.
@@ -93,6 +96,7 @@ impl Ros2Options {
             pace,
             node_timeout: Duration::from_secs(10),
             start_timeout: Duration::from_secs(30),
+            start_delay: Duration::ZERO,
             loss_timeout: Duration::from_secs(2),
             on_node_loss: OnNodeLoss::Fail,
             domain_id,

@@ -78,6 +78,8 @@ struct Outcome {
     reached: SimTime,
     /// Nodes lost, and when.
     lost: Vec<(NodeId, SimTime)>,
+    /// How far the run was behind its pace at its last instant [s].
+    lag_s: f64,
 }
 
 impl Outcome {
@@ -214,8 +216,19 @@ impl ChannelSide {
         if !sim.sinks.is_empty() || sim.scene.is_some() {
             sim.engine.enable_stream();
         }
-        let mut out =
-            Outcome { result: Ok(()), partial: false, tainted_stop: false, reached: SimTime::ZERO, lost: vec![] };
+        let mut out = Outcome {
+            result: Ok(()),
+            partial: false,
+            tainted_stop: false,
+            reached: SimTime::ZERO,
+            lost: vec![],
+            lag_s: 0.0,
+        };
+        if !self.opts.start_delay.is_zero() && self.opts.pace != Pace::Max {
+            // Subscribers already waiting are matched before t = 0.
+            tracing::info!(run = %self.run_id, "starting in {:.1} s (--start-delay)", self.opts.start_delay.as_secs_f64());
+            tokio::time::sleep(self.opts.start_delay).await;
+        }
         self.start_nodes(&mut sim, &mut up_stream, &live, &mut stats, &mut out).await;
         let mut pacer = Pacer::new(self.opts.pace);
         while out.result.is_ok() {
@@ -226,6 +239,7 @@ impl ChannelSide {
                 break;
             }
         }
+        out.lag_s = pacer.lag_s;
         let final_t = if out.partial { out.reached } else { self.sc.end };
         self.end_nodes(&mut sim, &mut up_stream, &live, &mut stats, &mut out, final_t).await;
         self.finish(sim, live, stats, out, final_t, started).await
@@ -442,7 +456,10 @@ impl ChannelSide {
             Ok(applied) => {
                 for (id, e) in applied.refused {
                     stats.refused_items += 1;
-                    tracing::warn!(node = %self.peers[id as usize].name, "uplink item refused: {e}");
+                    // A flood of one refusal must not become a flood of log lines.
+                    if wire::noisy(stats.refused_items) {
+                        tracing::warn!(node = %self.peers[id as usize].name, "uplink item refused ({} so far): {e}", stats.refused_items);
+                    }
                 }
                 out.reached = applied.reached;
                 true
@@ -546,6 +563,8 @@ impl ChannelSide {
         stats.unauthenticated += live.unauthenticated();
         stats.tainted = stats.node_anomalies > 0 || stats.answers_to_unsent_steps > 0 || stats.membership_conflicts > 0;
         let _ = self.ends.clock_pub.async_publish(msgs::Clock { clock: final_t.into() }).await;
+        // The final statistics, live as in the recording.
+        let _ = self.ends.stats_pub.async_publish(pacing::stats_msg(final_t, &sim.engine, out.lag_s)).await;
         live.finish().await;
         for &(id, at) in &out.lost {
             tracing::warn!(run = %self.run_id, node = %self.peers[id as usize].name, "node lost at t = {at}");

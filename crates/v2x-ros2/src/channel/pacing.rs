@@ -40,6 +40,21 @@ pub(super) struct Pacer {
     pub(super) lag_s: f64,
 }
 
+/// `/v2x/channel/stats` at `t`: the counters so far, and the lag behind the pace [s].
+pub(super) fn stats_msg(t: SimTime, engine: &ChannelEngine, lag_s: f64) -> msgs::ChannelStats {
+    let m = &engine.metrics;
+    msgs::ChannelStats {
+        stamp: t.into(),
+        frames_transmitted: m.frames.transmitted,
+        frames_decoded: m.frames.decoded,
+        collisions: m.frames.collisions,
+        cbr: m.cbr_mean(),
+        // NaN until a pair has been evaluated.
+        blr: m.blr().unwrap_or(f64::NAN),
+        lag_s,
+    }
+}
+
 impl Pacer {
     /// Simulated time starts now.
     pub(super) fn new(pace: Pace) -> Pacer {
@@ -96,18 +111,7 @@ impl Pacer {
         if t < self.next_stats {
             return;
         }
-        let m = &engine.metrics;
-        let st = msgs::ChannelStats {
-            stamp: t.into(),
-            frames_transmitted: m.frames.transmitted,
-            frames_decoded: m.frames.decoded,
-            collisions: m.frames.collisions,
-            cbr: m.cbr_mean(),
-            // NaN until a pair has been evaluated.
-            blr: m.blr().unwrap_or(f64::NAN),
-            lag_s: self.lag_s,
-        };
-        let _ = ends.stats_pub.async_publish(st).await;
+        let _ = ends.stats_pub.async_publish(stats_msg(t, engine, self.lag_s)).await;
         if let (Some(p), Some(s)) = (&ends.markers_pub, scene) {
             let with_area = t >= self.next_area;
             if with_area {
