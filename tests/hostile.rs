@@ -121,17 +121,19 @@ fn one_forged_data_frag_packet_cannot_take_the_hosts_memory() {
     assert!(peak < 512 * 1024, "peak RSS {peak} kB");
 }
 
+/// A keystore of examples/sros2-keystore.sh in `dir` with `enclaves` (ENCLAVE[=ROLE]).
 #[cfg(feature = "security")]
-fn keystore(dir: &Path) -> PathBuf {
+fn keystore_with(dir: &Path, enclaves: &[&str]) -> PathBuf {
     let ks = dir.join("keystore");
-    let o = Command::new("bash")
-        .arg(root().join("examples/sros2-keystore.sh"))
-        .arg(&ks)
-        .args(["/v2x_emu", "/observer"])
-        .output()
-        .unwrap();
+    let o =
+        Command::new("bash").arg(root().join("examples/sros2-keystore.sh")).arg(&ks).args(enclaves).output().unwrap();
     assert!(o.status.success(), "keystore: {}", String::from_utf8_lossy(&o.stderr));
     ks
+}
+
+#[cfg(feature = "security")]
+fn keystore(dir: &Path) -> PathBuf {
+    keystore_with(dir, &["/v2x_emu", "/observer"])
 }
 
 #[cfg(feature = "security")]
@@ -222,14 +224,7 @@ fn with_security_an_unenrolled_cyclone_peer_reads_nothing_and_changes_nothing() 
 #[test]
 fn with_security_only_the_channel_enclave_may_write_the_channel_topics() {
     let d = tempfile::tempdir().unwrap();
-    let ks = d.path().join("keystore");
-    let o = Command::new("bash")
-        .arg(root().join("examples/sros2-keystore.sh"))
-        .arg(&ks)
-        .args(["/v2x_channel=channel", "/v2x_nodes=nodes"])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "keystore: {}", String::from_utf8_lossy(&o.stderr));
+    let ks = keystore_with(d.path(), &["/v2x_channel=channel", "/v2x_nodes=nodes"]);
     let domain = 62;
     let args = ["--vehicles", "6", "--duration", "4", "--seed", "2"];
     let proc = |role_args: &[&str]| {
