@@ -14,6 +14,12 @@ emulator's simulated time (use_sim_time: /clock): the path is a function of it.
 The pose is published on a wall-clock timer (the emulator waits for the first pose
 before it starts its clock); its stamp and the path follow /clock. `--report FILE`
 writes what was sent and seen as JSON (the project's rclpy tests use it).
+
+To see what the emulator refuses (docs/external.md), a stack can misbehave on purpose:
+`--fault KIND@FROM-UNTIL` (simulated seconds; repeatable) publishes, in that window,
+poses 10 km away (`teleport`), in another frame (`frame`), stamped 5 s back
+(`stamp_back`) or with a twist of 100 m/s (`fast`). `--begin-at T` publishes only from
+simulated time T on (a second stack joining a running vehicle's topic).
 """
 
 import argparse
@@ -62,18 +68,29 @@ def main():
     ap.add_argument("--watch", default="", help="also listen on /v2x/<node>/rx for this node's frames")
     ap.add_argument("--timeout", type=float, default=120.0, help="give up after this long [s, wall clock]")
     ap.add_argument("--report", help="write a JSON report here at the end")
+    ap.add_argument("--name", help="this stack's ROS node name (default <id>_stack)")
+    ap.add_argument("--begin-at", type=float, default=None, help="publish only from this simulated time on [s]")
+    ap.add_argument("--fault", action="append", default=[], metavar="KIND@FROM-UNTIL",
+                    help="misbehave in a window of simulated time: teleport, frame, stamp_back, fast")
     a = ap.parse_args()
+    faults = []
+    for f in a.fault:
+        kind, _, window = f.partition("@")
+        lo, _, hi = window.partition("-")
+        if kind not in ("teleport", "frame", "stamp_back", "fast") or not hi:
+            ap.error(f"--fault {f}: KIND@FROM-UNTIL with KIND teleport, frame, stamp_back or fast")
+        faults.append((kind, float(lo), float(hi)))
     topic = a.topic or f"/v2x/{a.id}/odom"
 
     rclpy.init()
-    node = Node(f"{a.id}_stack", parameter_overrides=[Parameter("use_sim_time", value=True)])
+    node = Node(a.name or f"{a.id}_stack", parameter_overrides=[Parameter("use_sim_time", value=True)])
     rel = ReliabilityPolicy.RELIABLE if a.qos == "reliable" else ReliabilityPolicy.BEST_EFFORT
     pose_type = Odometry if a.type == "odometry" else PoseStamped
     pose_pub = node.create_publisher(pose_type, topic, QoSProfile(depth=10, reliability=rel, history=HistoryPolicy.KEEP_LAST))
     tx_pub = node.create_publisher(Payload, f"/v2x/{a.id}/tx", 100)
     rep = {"id": a.id, "topic": topic, "qos": a.qos, "poses": 0, "payloads": [], "rx_senders": {},
            "rx_payloads": [], "watch": a.watch, "watch_payloads": [], "watch_beacons_from_us": 0,
-           "states": [], "max_state_error_m": 0.0, "clock_seen": False}
+           "states": [], "max_state_error_m": 0.0, "clock_seen": False, "faulty_poses": {}}
     own_id = [None]
 
     def on_rx(m):
@@ -120,10 +137,24 @@ def main():
     def publish_pose():
         ns = sim_now()
         t = ns * 1e-9
+        if a.begin_at is not None and t < a.begin_at:
+            return
         x, y, yaw, v = path(a.path, t, a.speed, a.radius)
+        frame, stamp_ns = "map", ns
+        for kind, lo, hi in faults:
+            if lo <= t < hi:
+                rep["faulty_poses"][kind] = rep["faulty_poses"].get(kind, 0) + 1
+                if kind == "teleport":
+                    x += 10_000.0
+                elif kind == "frame":
+                    frame = "odom"
+                elif kind == "stamp_back":
+                    stamp_ns = max(ns - 5_000_000_000, 0)
+                elif kind == "fast":
+                    v = 100.0
         m = pose_type()
-        m.header.stamp.sec, m.header.stamp.nanosec = ns // 1_000_000_000, ns % 1_000_000_000
-        m.header.frame_id = "map"
+        m.header.stamp.sec, m.header.stamp.nanosec = stamp_ns // 1_000_000_000, stamp_ns % 1_000_000_000
+        m.header.frame_id = frame
         pose = m.pose.pose if a.type == "odometry" else m.pose
         pose.position.x, pose.position.y = x, y
         pose.orientation.z, pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
@@ -134,6 +165,8 @@ def main():
         rep["poses"] += 1
 
     def send_payload():
+        if a.begin_at is not None and sim_now() * 1e-9 < a.begin_at:
+            return
         n = len(rep["payloads"])
         body = f"{a.id}:{n}:".encode()
         data = (body + bytes((n + i) % 256 for i in range(a.payload_bytes)))[: max(a.payload_bytes, len(body))]

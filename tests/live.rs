@@ -53,9 +53,80 @@ fn a_websocket_client_receives_and_decodes_the_live_scene() {
     );
 }
 
+/// Viewers that subscribe and never read, more of them than allowed, and one that
+/// floods a channel it never advertised: the run keeps its pace, the extra viewers are
+/// refused, the stalled ones disconnected, their dropped frames counted, and the flood
+/// is a handful of log lines.
+#[test]
+fn stalled_and_extra_viewers_cost_the_run_nothing() {
+    let have = Command::new("python3").args(["-c", "import websockets"]).status().is_ok_and(|s| s.success());
+    if !have {
+        assert!(std::env::var("V2X_REQUIRE_INTEROP").is_err(), "V2X_REQUIRE_INTEROP is set but websockets is missing");
+        eprintln!("skipped: python3 websockets not installed (tests/setup.sh)");
+        return;
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let client = root.join("tests/live/stalled_clients.py");
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("run");
+    let script = format!(
+        "'{bin}' run --transport ros2 --pace realtime --vehicles 80 --duration 8 --seed 2 --out '{out}' \
+           --foxglove 127.0.0.1:18767 --foxglove-max-clients 8 --foxglove-idle-timeout 1.5 > '{out}.stdout' & \
+         python3 '{client}' 127.0.0.1 18767 12 5; rc=$?; wait $! || rc=1; exit $rc",
+        bin = bin(),
+        out = out.display(),
+        client = client.display()
+    );
+    let mut c = if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
+        Command::new("bash")
+    } else {
+        let mut c = Command::new(root.join("../shared/tools/lo-netns"));
+        c.arg("bash");
+        c
+    };
+    c.env("ROS_DOMAIN_ID", "153").args(["-c", &script]);
+    let o = c.output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "the run or the viewers failed:\n{text}\n{err}");
+    let r: serde_json::Value = serde_json::from_str(text.lines().last().unwrap()).unwrap();
+    // The flooding viewer holds one of the 8 places while it is connected.
+    let (admitted, refused) = (r["in"].as_u64().unwrap(), r["refused"].as_u64().unwrap());
+    assert!(admitted + refused == 12 && (7..=8).contains(&admitted), "{r}");
+    assert!(r["channels"].as_u64().unwrap() >= 100, "{r}");
+    assert_eq!(r["closed"].as_u64(), Some(admitted), "every stalled viewer is disconnected: {r}");
+    let spam = r["spam_sent"].as_u64().unwrap();
+    assert!(spam >= 100, "{r}");
+    let stdout = std::fs::read_to_string(format!("{}.stdout", out.display())).unwrap();
+    let line = stdout.lines().find(|l| l.contains("live view on port")).unwrap_or_else(|| panic!("{stdout}"));
+    // Admitted: the script's probe, the flooder and the stalled viewers.
+    let want = format!(
+        "{} viewers admitted ({refused} refused over --foxglove-max-clients, {admitted} disconnected for not reading)",
+        admitted + 2
+    );
+    assert!(line.contains(&want), "{line}\nwanted: {want}");
+    let dropped: u64 = line.split(", ").last().unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!(dropped > 0, "{line}");
+    // The flood of one log line per message is a few lines: the first five, then one per thousand.
+    let unknown = err.lines().filter(|l| l.contains("Received message for unknown channel")).count() as u64;
+    assert!(unknown >= 1 && unknown <= 5 + spam / 1000, "{unknown} lines about the unknown channel:\n{err}");
+    // The run kept real time: 8 s simulated in well under 8 s + the viewers' cost.
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let wall = s["wall_time_s"].as_f64().unwrap();
+    assert!(wall < 10.0, "the paced run took {wall} s of wall time for 8 s");
+    assert_eq!(s["partial"], false);
+}
+
 #[test]
 fn a_bad_live_view_address_fails_before_the_run() {
-    for (addr, needle) in [("nonsense", "HOST:PORT"), ("127.0.0.1:99999", "port"), (":8765", "empty host")] {
+    for (addr, needle) in [
+        ("nonsense", "HOST:PORT"),
+        ("127.0.0.1:99999", "port"),
+        (":8765", "empty host"),
+        ("0.0.0.0:8765", "--foxglove-public"),
+        ("[::]:8765", "--foxglove-public"),
+    ] {
         let o = Command::new(bin())
             .args(["run", "--transport", "direct", "--quiet", "--duration", "1", "--foxglove", addr])
             .output()

@@ -351,6 +351,114 @@ fn rclpy_observer_decodes_every_topic_and_sees_the_graph() {
     assert!(moving > 20, "poses with a velocity from the stamps: {moving}");
 }
 
+/// Lines of `text` (a process's stderr) that contain `what`.
+fn lines_with(text: &[u8], what: &str) -> usize {
+    String::from_utf8_lossy(text).lines().filter(|l| l.contains(what)).count()
+}
+
+#[test]
+fn a_second_stack_on_the_pose_topic_is_refused_named_and_replayed() {
+    if !inside_lo_netns("a_second_stack_on_the_pose_topic_is_refused_named_and_replayed") {
+        return;
+    }
+    let Some(st) = stack() else { return };
+    let d = tempfile::tempdir().unwrap();
+    let cfg = scenario(d.path(), 6, 8.0, false);
+    let out = d.path().join("run");
+    let emu = spawn(v2x_on(
+        45,
+        &["run", "--config", cfg.to_str().unwrap(), "--pace", "realtime", "--out", out.to_str().unwrap()],
+    ));
+    let report = d.path().join("report.json");
+    let topic = "/localization/kinematic_state";
+    let py =
+        spawn(python(&st, 45, "examples/external_vehicle.py", &stack_args(&report, "reliable", "odometry", topic)));
+    // A second stack joins at 1.5 s: another path (a line 130 m away), its own payloads.
+    let intruder_args = [
+        "--id",
+        "ego",
+        "--name",
+        "intruder",
+        "--topic",
+        topic,
+        "--path",
+        "line",
+        "--begin-at",
+        "1.5",
+        "--payload-every",
+        "0.1",
+    ];
+    let intruder = spawn(python(&st, 45, "examples/external_vehicle.py", &intruder_args.map(String::from)));
+    let e = finish(emu, Duration::from_secs(90));
+    let p = finish(py, Duration::from_secs(90));
+    let i = finish(intruder, Duration::from_secs(90));
+    ok(&e, "v2x-emu run");
+    ok(&p, "the rclpy stack");
+    ok(&i, "the second stack");
+    // The first stack's vehicle follows its path, as the replay does.
+    check_run(&out, &report, 6);
+    let s = json(&out.join("summary.json"));
+    let refused = &s["external"][0]["refused"];
+    assert!(refused["pose_writer"].as_u64().unwrap() > 20, "{refused}");
+    assert!(refused["payload_writer"].as_u64().unwrap() > 10, "{refused}");
+    // Named once per writer (its pose and its payload writer), in the log and in transport.json.
+    let feed = &json(&out.join("transport.json"))["external_feeds"][0];
+    let named = feed["foreign_writers"].as_array().unwrap();
+    assert_eq!(named.len(), 2, "{feed}");
+    assert_eq!(lines_with(&e.stderr, "a second writer"), 2, "{}", String::from_utf8_lossy(&e.stderr));
+    for w in named {
+        assert!(String::from_utf8_lossy(&e.stderr).contains(w.as_str().unwrap()), "{w} is not named in the log");
+    }
+    assert_ne!(feed["pose_writer"], serde_json::Value::Null);
+    // The record says what was refused, and the replay counts it again (check_run
+    // compared the summaries).
+    let rec = std::fs::read_to_string(out.join("external_inputs.jsonl")).unwrap();
+    assert!(rec.lines().any(|l| l.contains(r#""refused":{"reason":"pose_writer""#)), "no refused line in the record");
+}
+
+#[test]
+fn implausible_poses_are_dropped_counted_and_logged_once_per_episode() {
+    if !inside_lo_netns("implausible_poses_are_dropped_counted_and_logged_once_per_episode") {
+        return;
+    }
+    let Some(st) = stack() else { return };
+    let d = tempfile::tempdir().unwrap();
+    let cfg = scenario(d.path(), 6, 8.0, false);
+    let out = d.path().join("run");
+    let emu = spawn(v2x_on(
+        46,
+        &["run", "--config", cfg.to_str().unwrap(), "--pace", "realtime", "--out", out.to_str().unwrap()],
+    ));
+    let report = d.path().join("report.json");
+    let mut args = stack_args(&report, "reliable", "odometry", "/localization/kinematic_state");
+    for f in ["teleport@2.0-2.5", "frame@3.0-3.3", "stamp_back@4.0-4.3", "fast@5.0-5.3"] {
+        args.extend(["--fault".to_string(), f.to_string()]);
+    }
+    let py = spawn(python(&st, 46, "examples/external_vehicle.py", &args));
+    let e = finish(emu, Duration::from_secs(90));
+    let p = finish(py, Duration::from_secs(90));
+    ok(&e, "v2x-emu run");
+    ok(&p, "the rclpy stack");
+    let r = json(&report);
+    for k in ["teleport", "frame", "stamp_back", "fast"] {
+        assert!(r["faulty_poses"][k].as_u64().unwrap_or(0) >= 3, "the stack sent few {k} poses: {}", r["faulty_poses"]);
+    }
+    // None of them moved the vehicle: its /state follows the path, and the replay is exact.
+    check_run(&out, &report, 6);
+    let s = json(&out.join("summary.json"));
+    let refused = &s["external"][0]["refused"];
+    let n = |k: &str| refused[k].as_u64().unwrap();
+    let sent = |k: &str| r["faulty_poses"][k].as_u64().unwrap();
+    // Every faulty pose that arrived is refused (a few may be superseded at the window's edges).
+    assert!(n("pose_implausible") + 2 >= sent("teleport") + sent("fast"), "{refused} {}", r["faulty_poses"]);
+    assert!(n("pose_frame") + 1 >= sent("frame") && n("pose_frame") > 0, "{refused}");
+    assert!(n("pose_stamp") + 1 >= sent("stamp_back") && n("pose_stamp") > 0, "{refused}");
+    // Four episodes, four WARN lines, where the old feed logged one per pose.
+    let feed = &json(&out.join("transport.json"))["external_feeds"][0];
+    assert_eq!(feed["refusal_episodes"], 4, "{feed}");
+    assert_eq!(lines_with(&e.stderr, "refused (pose_"), 4, "{}", String::from_utf8_lossy(&e.stderr));
+}
+
 #[test]
 fn colcon_generated_types_import() {
     let Some(st) = stack() else { return };

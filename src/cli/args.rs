@@ -273,6 +273,16 @@ pub(crate) struct SurfaceArgs {
     /// --pace realtime (docs/recording.md).
     #[arg(long, value_name = "ADDR", num_args = 0..=1, default_missing_value = v2x_record::live::DEFAULT_ADDR)]
     pub(crate) foxglove: Option<String>,
+    /// Allow --foxglove on an address other than loopback: the view has no access
+    /// control, anyone who reaches the port sees the run.
+    #[arg(long, requires = "foxglove")]
+    pub(crate) foxglove_public: bool,
+    /// Viewers of the live view at once; more are refused [clients].
+    #[arg(long, value_name = "N", default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub(crate) foxglove_max_clients: u32,
+    /// A viewer that reads nothing for this long while messages wait is disconnected [s].
+    #[arg(long, value_name = "S", default_value_t = 10.0)]
+    pub(crate) foxglove_idle_timeout: f64,
 }
 
 impl SurfaceArgs {
@@ -289,8 +299,26 @@ impl SurfaceArgs {
         }
         if let Some(addr) = &self.foxglove {
             let (host, port) = v2x_record::live::parse_addr(addr)?;
-            let view = v2x_record::live::LiveView::start(&host, port, sc.clone())?;
-            eprintln!("live view: ws://{host}:{} (Foxglove: Open connection, Foxglove WebSocket)", view.port());
+            if !v2x_record::live::is_loopback(&host) && !self.foxglove_public {
+                bail!(
+                    "--foxglove {addr}: not a loopback address; the live view has no access control, so serving it beyond this host needs --foxglove-public"
+                );
+            }
+            let t = self.foxglove_idle_timeout;
+            if !(t.is_finite() && (0.1..=3600.0).contains(&t)) {
+                bail!("--foxglove-idle-timeout {t}: allowed range is [0.1, 3600] s");
+            }
+            let limits = v2x_record::door::DoorLimits {
+                max_clients: self.foxglove_max_clients as usize,
+                idle_timeout: std::time::Duration::from_secs_f64(t),
+                ..v2x_record::door::DoorLimits::default()
+            };
+            let view = v2x_record::live::LiveView::start(&host, port, sc.clone(), limits)?;
+            let url = v2x_record::live::ws_url(&host, view.port());
+            eprintln!("live view: {url} (Foxglove: Open connection, Foxglove WebSocket)");
+            if !v2x_record::live::is_loopback(&host) {
+                eprintln!("live view: WARNING: served beyond this host (--foxglove-public): anyone who reaches {url} sees the run");
+            }
             sinks.0.push(Box::new(view));
         }
         Ok(sinks)

@@ -54,6 +54,21 @@ enum Cmd {
     Echo(echo::EchoArgs),
 }
 
+/// Whether a log line of a library whose lines a peer can provoke at will (the live
+/// view's server: one per message a viewer sends on an unknown channel) is shown: the
+/// first five of each line, then every thousandth.
+fn rate_limited(meta: &tracing::Metadata<'_>) -> bool {
+    static SEEN: std::sync::Mutex<Option<std::collections::HashMap<tracing::callsite::Identifier, u64>>> =
+        std::sync::Mutex::new(None);
+    if !meta.is_event() || !meta.target().starts_with("foxglove") {
+        return true;
+    }
+    let Ok(mut seen) = SEEN.lock() else { return true };
+    let n = seen.get_or_insert_with(Default::default).entry(meta.callsite()).or_insert(0);
+    *n += 1;
+    v2x_ros2::wire::noisy(*n)
+}
+
 pub(crate) fn main() {
     // Until a run's estimate says otherwise, no single allocation over 1 GiB: nothing
     // before a run needs one, and a forged DDS sample must not get one.
@@ -70,11 +85,19 @@ pub(crate) fn main() {
                 "warn,rustdds=error,rustdds::network::udp_listener=off,rustdds::rtps::message_receiver=off,ros2_client=error",
             )
         });
-    tracing_subscriber::fmt()
-        .with_env_filter(filter)
-        .with_writer(std::io::stderr)
-        .with_ansi(std::io::stderr().is_terminal())
-        .init();
+    {
+        use tracing_subscriber::layer::SubscriberExt as _;
+        use tracing_subscriber::util::SubscriberInitExt as _;
+        use tracing_subscriber::Layer as _;
+        let fmt =
+            tracing_subscriber::fmt::layer().with_writer(std::io::stderr).with_ansi(std::io::stderr().is_terminal());
+        tracing_subscriber::registry()
+            .with(
+                fmt.with_filter(filter)
+                    .with_filter(tracing_subscriber::filter::dynamic_filter_fn(|m, _| rate_limited(m))),
+            )
+            .init();
+    }
     let cli = Cli::parse();
     // DDS Security, SROS2-style, for every command that speaks DDS.
     let enclave = match &cli.cmd {

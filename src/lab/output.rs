@@ -4,6 +4,7 @@ use serde::Serialize;
 use std::path::Path;
 use v2x_core::config::{CarrierSense, GameClock, RateChange, RatePolicyName, RsuCwMode, Shadowing};
 use v2x_core::metrics::{DelayStats, DropCauses, FrameCounts, PairCounts, ReceptionCounts};
+use v2x_core::protocol::Refusal;
 use v2x_core::run::RunResult;
 use v2x_core::time::SimDuration;
 
@@ -324,6 +325,14 @@ impl Summary {
                 c.payloads_sent,
                 c.payload_receptions
             );
+            if c.refused.total() > 0 {
+                let parts: Vec<String> = Refusal::ALL
+                    .iter()
+                    .filter(|r| c.refused.get(**r) > 0)
+                    .map(|r| format!("{} {}", c.refused.get(*r), r.name()))
+                    .collect();
+                s += &format!("    refused from its stack: {}\n", parts.join(", "));
+            }
         }
         if !self.lost_nodes.is_empty() {
             let names: Vec<String> = self.lost_nodes.iter().map(|l| format!("{} at {:.3} s", l.node, l.t_s)).collect();

@@ -122,6 +122,8 @@ class ExternalInput(IdlStruct, typename=ros("v2x_msgs", "ExternalInput")):
     payload: t.sequence[t.uint8] = field(default_factory=list)
     air_bytes: t.uint32 = 0
     dropped: bool = False
+    reason: t.uint8 = 0
+    samples: t.uint32 = 0
 
 
 @dataclass

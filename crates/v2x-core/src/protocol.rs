@@ -73,6 +73,87 @@ pub enum ExternalInput {
         /// Its size on air [bytes] (airtime follows from it).
         air_bytes: u32,
     },
+    /// Samples of the stack the emulator refused since the previous poll instant, for
+    /// one reason: recorded, so a replay reports what the live run refused. Changes
+    /// nothing but the counts.
+    Refused {
+        /// Why.
+        reason: Refusal,
+        /// How many samples [samples], at least 1.
+        samples: u32,
+    },
+}
+
+/// Why a sample of an external vehicle's stack was refused (`summary.json`
+/// `external[].refused`, counted per reason).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Refusal {
+    /// A pose from a second writer on the pose topic (the first writer owns it).
+    PoseWriter,
+    /// A pose whose `header.frame_id` is not the vehicle's frame.
+    PoseFrame,
+    /// A pose stamped before the last pose accepted.
+    PoseStamp,
+    /// A pose outside the area, faster than `external.max_speed_mps`, or further from
+    /// the last pose accepted than the speed and `external.max_jump_m` allow.
+    PoseImplausible,
+    /// A pose sample that does not decode, or holds a non-finite or huge number.
+    PoseMalformed,
+    /// A payload from a second writer on `/v2x/<id>/tx`.
+    PayloadWriter,
+    /// A payload that does not decode, is empty, over `external.max_payload_bytes`, or
+    /// has a size on air out of range.
+    PayloadRefused,
+    /// A payload over `external.max_queued_payloads` between two poll instants.
+    PayloadOverflow,
+}
+
+impl Refusal {
+    /// Every reason, in wire-code order.
+    pub const ALL: [Refusal; 8] = [
+        Refusal::PoseWriter,
+        Refusal::PoseFrame,
+        Refusal::PoseStamp,
+        Refusal::PoseImplausible,
+        Refusal::PoseMalformed,
+        Refusal::PayloadWriter,
+        Refusal::PayloadRefused,
+        Refusal::PayloadOverflow,
+    ];
+
+    /// Its name in the record and in `summary.json`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Refusal::PoseWriter => "pose_writer",
+            Refusal::PoseFrame => "pose_frame",
+            Refusal::PoseStamp => "pose_stamp",
+            Refusal::PoseImplausible => "pose_implausible",
+            Refusal::PoseMalformed => "pose_malformed",
+            Refusal::PayloadWriter => "payload_writer",
+            Refusal::PayloadRefused => "payload_refused",
+            Refusal::PayloadOverflow => "payload_overflow",
+        }
+    }
+
+    /// The reason of a name.
+    pub fn from_name(name: &str) -> Option<Refusal> {
+        Refusal::ALL.into_iter().find(|r| r.name() == name)
+    }
+
+    /// Its wire code (its index in [`Refusal::ALL`]).
+    pub fn code(self) -> u8 {
+        Refusal::ALL.iter().position(|r| *r == self).unwrap_or(0) as u8
+    }
+
+    /// The reason of a wire code.
+    pub fn from_code(code: u8) -> Option<Refusal> {
+        Refusal::ALL.get(code as usize).copied()
+    }
+
+    /// Whether it refused a pose (else a payload).
+    pub fn is_pose(self) -> bool {
+        self.code() < Refusal::PayloadWriter.code()
+    }
 }
 
 /// A frame as it goes on air: the beacon content and who it is from.

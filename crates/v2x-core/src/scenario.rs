@@ -28,6 +28,10 @@ pub struct ExternalSettings {
     pub max_payload_bytes: u32,
     /// Payloads waiting per vehicle [frames].
     pub max_queued_payloads: usize,
+    /// A pose faster than this is implausible [m/s].
+    pub max_speed_mps: f64,
+    /// Allowance for a localisation correction between two poses [m].
+    pub max_jump_m: f64,
 }
 
 /// Everything the node and channel machines need, derived once from a [`Config`].
@@ -188,6 +192,8 @@ impl Scenario {
                 stale_after: SimDuration::from_secs_f64(c.external.stale_after_s),
                 first_pose_timeout_s: c.external.first_pose_timeout_s,
                 max_payload_bytes: c.external.max_payload_bytes,
+                max_speed_mps: c.external.max_speed_mps,
+                max_jump_m: c.external.max_jump_m,
                 max_queued_payloads: c.external.max_queued_payloads as usize,
             },
             rsus: c.rsus.count,
@@ -277,6 +283,12 @@ impl Scenario {
             NodeKind::Vehicle => format!("veh_{id}"),
             NodeKind::Rsu => format!("rsu_{}", id - self.vehicles),
         }
+    }
+
+    /// How far from the area's centre a node may report itself [m]: the radius, with a
+    /// margin for rounding. The channel refuses a position beyond it.
+    pub fn position_limit_m(&self) -> f64 {
+        self.grid.radius_m * 1.001 + 1.0
     }
 
     /// Whether a node is an external vehicle.

@@ -4,7 +4,7 @@
 use crate::*;
 use v2x_core::mobility::Kinematics as ProtoKinematics;
 use v2x_core::protocol::{
-    ExternalInput as ProtoInput, Frame as ProtoFrame, FrameKind, NodeState as ProtoState, RxInfo,
+    ExternalInput as ProtoInput, Frame as ProtoFrame, FrameKind, NodeState as ProtoState, Refusal, RxInfo,
     SpsGrant as ProtoGrant, TxRequest as ProtoTx,
 };
 use v2x_core::time::{SimDuration, SimTime};
@@ -224,6 +224,8 @@ impl ExternalInput {
                 payload: vec![],
                 air_bytes: 0,
                 dropped: false,
+                reason: 0,
+                samples: 0,
             },
             ProtoInput::Payload { data, air_bytes } => ExternalInput {
                 kind: 1,
@@ -232,6 +234,18 @@ impl ExternalInput {
                 payload: data.to_vec(),
                 air_bytes: *air_bytes,
                 dropped,
+                reason: 0,
+                samples: 0,
+            },
+            &ProtoInput::Refused { reason, samples } => ExternalInput {
+                kind: 2,
+                position: Point::default(),
+                velocity: Vector3::default(),
+                payload: vec![],
+                air_bytes: 0,
+                dropped: false,
+                reason: reason.code(),
+                samples,
             },
         }
     }
@@ -246,7 +260,14 @@ impl ExternalInput {
                 vy_mps: finite(M, "velocity.y", self.velocity.y)?,
             }),
             1 => Ok(ProtoInput::Payload { data: self.payload.as_slice().into(), air_bytes: self.air_bytes }),
-            k => Err(bad(M, "kind", k, "0 (pose) or 1 (payload)")),
+            2 => Ok(ProtoInput::Refused {
+                reason: Refusal::from_code(self.reason).ok_or_else(|| bad(M, "reason", self.reason, "0 to 7"))?,
+                samples: match self.samples {
+                    0 => return Err(bad(M, "samples", 0, ">= 1")),
+                    n => n,
+                },
+            }),
+            k => Err(bad(M, "kind", k, "0 (pose), 1 (payload) or 2 (refused)")),
         }?;
         Ok((input, self.dropped))
     }
@@ -367,5 +388,15 @@ mod tests {
         bad.kind = 0;
         bad.position.x = f64::INFINITY;
         assert!(bad.to_proto().is_err());
+        for reason in Refusal::ALL {
+            let r = ProtoInput::Refused { reason, samples: 3 };
+            assert_eq!(ExternalInput::from_proto(&r, false).to_proto().unwrap(), (r, false));
+        }
+        let mut bad = ExternalInput::from_proto(&ProtoInput::Refused { reason: Refusal::PoseFrame, samples: 1 }, false);
+        bad.reason = 8;
+        assert!(bad.to_proto().unwrap_err().to_string().contains("reason"));
+        bad.reason = 0;
+        bad.samples = 0;
+        assert!(bad.to_proto().unwrap_err().to_string().contains("samples"));
     }
 }

@@ -17,7 +17,7 @@ ros_msg! {
 ros_msg! {
     /// An external input the node applied at the step it answers (for the record).
     ExternalInput = "v2x_msgs" / "ExternalInput" {
-        /// 0 pose, 1 payload.
+        /// 0 pose, 1 payload, 2 samples refused.
         kind: u8,
         /// Pose: position in area coordinates [m].
         position: Point,
@@ -29,6 +29,10 @@ ros_msg! {
         air_bytes: u32,
         /// Payload: dropped by the node (its queue was full).
         dropped: bool,
+        /// Refused: why (`v2x_core::protocol::Refusal`, its wire code).
+        reason: u8,
+        /// Refused: how many samples [samples].
+        samples: u32,
     }
 }
 

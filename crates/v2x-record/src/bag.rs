@@ -337,6 +337,8 @@ impl BagWriter {
                 let m = msgs::Payload { data: data.to_vec(), size_on_air_bytes: *air_bytes };
                 self.push(t, Class::Input, node, tx, cdr_bytes(&m));
             }
+            // Not a message of the stack: what was refused is in the run's record and summary.
+            ExternalInput::Refused { .. } => {}
         }
     }
 

@@ -12,8 +12,15 @@
 //! ```text
 //! {"t_ns":0,"node":"ego","pose":{"x_m":-120.0,"y_m":2.5,"vx_mps":8.0,"vy_mps":0.0}}
 //! {"t_ns":40000000,"node":"ego","payload":{"hex":"68656c6c6f","air_bytes":5}}
-//! {"end":{"t_ns":20000000000,"partial":false,"inputs":2}}
+//! {"t_ns":50000000,"node":"ego","refused":{"reason":"pose_writer","samples":3}}
+//! {"end":{"t_ns":20000000000,"partial":false,"inputs":3}}
 //! ```
+//!
+//! A `refused` line says how many samples of the stack the emulator refused since the
+//! previous poll instant, for one reason (`v2x_core::protocol::Refusal`): a second
+//! writer, another frame, a stamp going back, an implausible or malformed pose, a bad
+//! payload, a full queue. A replay counts them again, so its `summary.json` says what
+//! the live run refused.
 //!
 //! A record is untrusted input: every line is checked (node, instant, numbers, sizes)
 //! and an error names the line and the field.
@@ -23,7 +30,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 use v2x_core::config::Config;
 use v2x_core::direct::Recorded;
-use v2x_core::protocol::{ExternalInput, NodeId};
+use v2x_core::protocol::{ExternalInput, NodeId, Refusal};
 use v2x_core::scenario::Scenario;
 use v2x_core::time::SimTime;
 
@@ -93,6 +100,13 @@ struct PayloadRec {
 
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+struct RefusedRec {
+    reason: String,
+    samples: u32,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct EndRec {
     t_ns: u64,
     partial: bool,
@@ -110,6 +124,8 @@ struct Line {
     pose: Option<PoseRec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     payload: Option<PayloadRec>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    refused: Option<RefusedRec>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     end: Option<EndRec>,
 }
@@ -141,6 +157,9 @@ pub fn render(sc: &Scenario, inputs: &[(NodeId, SimTime, ExternalInput)], end: S
             &ExternalInput::Pose { x_m, y_m, vx_mps, vy_mps } => l.pose = Some(PoseRec { x_m, y_m, vx_mps, vy_mps }),
             ExternalInput::Payload { data, air_bytes } => {
                 l.payload = Some(PayloadRec { hex: to_hex(data), air_bytes: *air_bytes });
+            }
+            &ExternalInput::Refused { reason, samples } => {
+                l.refused = Some(RefusedRec { reason: reason.name().into(), samples });
             }
         }
         out += &serde_json::to_string(&l).expect("a record line serialises");
@@ -220,14 +239,16 @@ pub fn load(dir: &Path) -> Result<Replay, RecordError> {
 type Parsed = (Vec<(NodeId, SimTime, ExternalInput)>, SimTime, bool);
 
 /// The largest record a run of `sc` can write [bytes]: per external vehicle and poll
-/// instant, a pose line and `max_queued_payloads` payload lines of `max_payload_bytes`
-/// (hex), each with room for its keys and numbers, plus the end line.
+/// instant, a pose line, `max_queued_payloads` payload lines of `max_payload_bytes`
+/// (hex) and a refused line per reason, each with room for its keys and numbers, plus
+/// the end line.
 pub fn max_record_bytes(sc: &Scenario) -> u64 {
     const LINE_BYTES: u64 = 512;
     let externals = u64::from(sc.vehicles - sc.emulated);
     let polls = sc.end.as_nanos() / sc.external.poll.as_nanos().max(1) + 2;
     let payload_line = LINE_BYTES + 2 * u64::from(sc.external.max_payload_bytes);
-    let per_poll = LINE_BYTES + sc.external.max_queued_payloads as u64 * payload_line;
+    let refused_lines = Refusal::ALL.len() as u64 * LINE_BYTES;
+    let per_poll = LINE_BYTES + refused_lines + sc.external.max_queued_payloads as u64 * payload_line;
     externals.saturating_mul(polls).saturating_mul(per_poll).saturating_add(4 * LINE_BYTES)
 }
 
@@ -250,7 +271,7 @@ pub fn parse(sc: &Scenario, text: &str) -> Result<Parsed, (Option<usize>, String
         }
         let l: Line = serde_json::from_str(raw).map_err(|e| err(format!("not a record line: {e}")))?;
         if let Some(e) = l.end {
-            if l.t_ns.is_some() || l.node.is_some() || l.pose.is_some() || l.payload.is_some() {
+            if l.t_ns.is_some() || l.node.is_some() || l.pose.is_some() || l.payload.is_some() || l.refused.is_some() {
                 return Err(err("the end line holds `end` alone".into()));
             }
             if e.inputs != inputs.len() as u64 {
@@ -301,8 +322,23 @@ pub fn parse(sc: &Scenario, text: &str) -> Result<Parsed, (Option<usize>, String
             )));
         }
         let k = (node - sc.emulated) as usize;
-        let input = match (l.pose, l.payload) {
-            (Some(p), None) => {
+        let input = match (l.pose, l.payload, l.refused) {
+            (None, None, Some(r)) => {
+                if t_ns == 0 {
+                    return Err(err(
+                        "refused samples at t_ns = 0: they are counted from the first poll instant on".into()
+                    ));
+                }
+                let reason = Refusal::from_name(&r.reason).ok_or_else(|| {
+                    let names: Vec<&str> = Refusal::ALL.iter().map(|r| r.name()).collect();
+                    err(format!("refused.reason = {:?}: one of {}", r.reason, names.join(", ")))
+                })?;
+                if r.samples == 0 {
+                    return Err(err("refused.samples = 0: allowed range is [1, 4294967295]".into()));
+                }
+                ExternalInput::Refused { reason, samples: r.samples }
+            }
+            (Some(p), None, None) => {
                 for (f, v) in
                     [("pose.x_m", p.x_m), ("pose.y_m", p.y_m), ("pose.vx_mps", p.vx_mps), ("pose.vy_mps", p.vy_mps)]
                 {
@@ -313,7 +349,7 @@ pub fn parse(sc: &Scenario, text: &str) -> Result<Parsed, (Option<usize>, String
                 posed[k] = true;
                 ExternalInput::Pose { x_m: p.x_m, y_m: p.y_m, vx_mps: p.vx_mps, vy_mps: p.vy_mps }
             }
-            (None, Some(p)) => {
+            (None, Some(p), None) => {
                 if t_ns == 0 {
                     return Err(err(
                         "a payload at t_ns = 0: payloads take effect from the first poll instant on".into()
@@ -336,7 +372,7 @@ pub fn parse(sc: &Scenario, text: &str) -> Result<Parsed, (Option<usize>, String
                 }
                 ExternalInput::Payload { data: data.into(), air_bytes: p.air_bytes }
             }
-            _ => return Err(err("an input line holds exactly one of `pose` and `payload`".into())),
+            _ => return Err(err("an input line holds exactly one of `pose`, `payload` and `refused`".into())),
         };
         if !posed[k] {
             return Err(err(format!("node = {name:?}: an input before its first pose (at t_ns = 0)")));
@@ -443,6 +479,8 @@ id = "ego"
         let inputs = vec![
             (ego, SimTime::ZERO, ExternalInput::Pose { x_m: 0.1 + 0.2, y_m: -3.0, vx_mps: 1e-9, vy_mps: 7.25 }),
             (ego, SimTime(10_000_000), ExternalInput::Payload { data: vec![1, 2, 3].into(), air_bytes: 300 }),
+            (ego, SimTime(20_000_000), ExternalInput::Refused { reason: Refusal::PoseWriter, samples: 12 }),
+            (ego, SimTime(20_000_000), ExternalInput::Refused { reason: Refusal::PayloadOverflow, samples: 1 }),
         ];
         let text = render(&sc, &inputs, sc.end, false);
         let (back, end, partial) = parse(&sc, &text).unwrap();
@@ -462,6 +500,12 @@ id = "ego"
         assert!(e.1.contains("not an external vehicle"), "{}", e.1);
         let e = case(&[r#"{"t_ns":0,"node":"nobody","pose":{"x_m":0.0,"y_m":0.0,"vx_mps":0.0,"vy_mps":0.0}}"#, end]);
         assert!(e.1.contains("no such node"), "{}", e.1);
+        let e = case(&[pose, r#"{"t_ns":10000000,"node":"ego","refused":{"reason":"too_late","samples":1}}"#, end]);
+        assert!(e.1.contains("refused.reason") && e.1.contains("pose_writer"), "{}", e.1);
+        let e = case(&[pose, r#"{"t_ns":10000000,"node":"ego","refused":{"reason":"pose_frame","samples":0}}"#, end]);
+        assert!(e.1.contains("refused.samples"), "{}", e.1);
+        let e = case(&[pose, r#"{"t_ns":0,"node":"ego","refused":{"reason":"pose_frame","samples":2}}"#, end]);
+        assert!(e.1.contains("t_ns = 0"), "{}", e.1);
         let e = case(&[pose, r#"{"t_ns":15000000,"node":"ego","payload":{"hex":"00","air_bytes":1}}"#, end]);
         assert_eq!(e.0, Some(2));
         assert!(e.1.contains("multiples of external.poll_interval_ms"), "{}", e.1);

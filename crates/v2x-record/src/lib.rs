@@ -10,6 +10,7 @@
 //! * [`files`]: bounded reading of the scenario and record files a user hands in.
 
 pub mod bag;
+pub mod door;
 pub mod files;
 pub mod inputs;
 pub mod live;

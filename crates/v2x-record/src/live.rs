@@ -18,6 +18,12 @@
 //! Time is simulated time (the server has the `time` capability and broadcasts it),
 //! so the viewer's clock follows the run; at `--pace realtime` that is the wall clock
 //! from the start. The viewer only receives; nothing it sends changes the run.
+//!
+//! Viewers connect through [`crate::door`]: at most `max_clients`, each with a bounded
+//! queue that drops its oldest messages (counted), and disconnected when it reads
+//! nothing for `idle_timeout`; the server itself listens on loopback only. Binding an
+//! address other than loopback needs `--foxglove-public` (the view has no access
+//! control: anyone who reaches the port sees the run).
 
 use foxglove::schemas::{
     ArrowPrimitive, Color, CylinderPrimitive, Duration as FgDuration, LinePrimitive, Point3, Pose, Quaternion,
@@ -38,7 +44,21 @@ use v2x_msgs::typedesc;
 /// Where the live view listens by default: this host only.
 pub const DEFAULT_ADDR: &str = "127.0.0.1:8765";
 
-/// Parse `HOST:PORT` for `--foxglove`.
+/// Whether `host` (an address or `localhost`) is this host only.
+pub fn is_loopback(host: &str) -> bool {
+    host == "localhost" || host.parse::<std::net::IpAddr>().is_ok_and(|a| a.is_loopback())
+}
+
+/// `ws://HOST:PORT`, with an IPv6 host in brackets.
+pub fn ws_url(host: &str, port: u16) -> String {
+    if host.contains(':') {
+        format!("ws://[{host}]:{port}")
+    } else {
+        format!("ws://{host}:{port}")
+    }
+}
+
+/// Parse `HOST:PORT` for `--foxglove` (`[V6]:PORT` for IPv6).
 pub fn parse_addr(s: &str) -> Result<(String, u16), LiveError> {
     let (host, port) = s
         .rsplit_once(':')
@@ -69,6 +89,7 @@ pub struct LiveView {
     sc: Arc<Scenario>,
     _ctx: Arc<Context>,
     server: Option<foxglove::WebSocketServerHandle>,
+    door: Option<crate::door::Door>,
     port: u16,
     clock: Arc<RawChannel>,
     stats: Arc<RawChannel>,
@@ -123,8 +144,14 @@ fn entity(id: &str, t: SimTime, lifetime: Option<SimDuration>) -> SceneEntity {
 }
 
 impl LiveView {
-    /// Start the server on `host:port` (port 0: any free port, see [`LiveView::port`]).
-    pub fn start(host: &str, port: u16, sc: Arc<Scenario>) -> Result<LiveView, LiveError> {
+    /// Start the server, and its front door on `host:port` (port 0: any free port, see
+    /// [`LiveView::port`]).
+    pub fn start(
+        host: &str,
+        port: u16,
+        sc: Arc<Scenario>,
+        limits: crate::door::DoorLimits,
+    ) -> Result<LiveView, LiveError> {
         let ctx = Context::new();
         let raw = |topic: &str, type_name: &str| -> Result<Arc<RawChannel>, LiveError> {
             let def = typedesc::definition(type_name)?;
@@ -148,7 +175,10 @@ impl LiveView {
         let ranges = ChannelBuilder::new("/v2x/scene/ranges").context(&ctx).build::<SceneUpdate>();
         let server = WebSocketServer::new()
             .name(format!("v2x-emu {}", env!("CARGO_PKG_VERSION")))
-            .bind(host, port)
+            .bind("127.0.0.1", 0)
+            // The door drains each viewer's queue at once and bounds it in bytes; this
+            // bounds the server's own queue per viewer in messages.
+            .message_backlog_size(256)
             .capabilities([foxglove::websocket::Capability::Time])
             .context(&ctx);
         let handle = match tokio::runtime::Handle::try_current() {
@@ -158,12 +188,15 @@ impl LiveView {
                 server.start_blocking().map_err(|e| LiveError::Server(format!("--foxglove {host}:{port}: {e}")))?
             }
         };
-        let port = handle.port();
+        let door = crate::door::Door::open(host, port, handle.port(), limits)
+            .map_err(|e| LiveError::Server(format!("--foxglove {host}:{port}: {e}")))?;
+        let port = door.addr().port();
         let st = SceneState::new(&sc);
         Ok(LiveView {
             sc,
             _ctx: ctx,
             server: Some(handle),
+            door: Some(door),
             port,
             clock,
             stats,
@@ -373,6 +406,33 @@ impl Sink for LiveView {
         if let Some(s) = self.server.take() {
             s.stop().detach_all();
         }
-        Ok(format!("live view on port {}: {} messages served", self.port, self.messages))
+        let mut line = format!("live view on port {}: {} messages served", self.port, self.messages);
+        if let Some(d) = self.door.take() {
+            let s = d.stats();
+            let n = |c: &std::sync::atomic::AtomicU64| c.load(std::sync::atomic::Ordering::Relaxed);
+            line += &format!(
+                "; {} viewers admitted ({} refused over --foxglove-max-clients, {} disconnected for not reading), {} frames dropped from full viewer queues",
+                n(&s.clients),
+                n(&s.refused),
+                n(&s.disconnected),
+                n(&s.dropped_frames)
+            );
+        }
+        Ok(line)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn addresses_parse_and_print_with_ipv6_in_brackets() {
+        assert_eq!(parse_addr("[::]:8765").unwrap(), ("::".to_string(), 8765));
+        assert_eq!(ws_url("::", 8765), "ws://[::]:8765");
+        assert_eq!(ws_url("::1", 1), "ws://[::1]:1");
+        assert_eq!(ws_url("127.0.0.1", 8765), "ws://127.0.0.1:8765");
+        assert!(is_loopback("127.0.0.1") && is_loopback("::1") && is_loopback("localhost"));
+        assert!(!is_loopback("0.0.0.0") && !is_loopback("::") && !is_loopback("192.168.1.2"));
     }
 }

@@ -93,7 +93,7 @@ impl ChannelEngine {
         };
         match up {
             Uplink::Kinematics(k) => {
-                let lim = self.sc.grid.radius_m * 1.001 + 1.0;
+                let lim = self.sc.position_limit_m();
                 if !(k.x_m.is_finite() && k.y_m.is_finite()) || k.x_m.hypot(k.y_m) > lim {
                     return bad("position", format!("({}, {})", k.x_m, k.y_m), "inside the area");
                 }

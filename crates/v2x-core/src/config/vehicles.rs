@@ -147,6 +147,21 @@ impl VehicleConfig {
                     "an absolute ROS topic name, e.g. /localization/kinematic_state",
                 ));
             }
+            if let Some(why) = protocol_topic(&topic, &e.id) {
+                return Err(range_err(&key("pose_topic"), format!("{topic:?}"), why));
+            }
+            if let Some(j) = v.external[..i].iter().position(|o| o.pose_topic() == topic) {
+                return Err(range_err(
+                    &key("pose_topic"),
+                    format!("{topic:?}"),
+                    format!("each external vehicle needs its own pose topic; vehicles.external[{j}] has it too"),
+                ));
+            }
+            if let Some(f) = &e.frame_id {
+                if f.is_empty() || f.len() > 256 || f.chars().any(char::is_control) {
+                    return Err(range_err(&key("frame_id"), format!("{f:?}"), "1 to 256 printable characters"));
+                }
+            }
             within(&key("offset_x_m"), e.offset_x_m, -1e6, 1e6)?;
             within(&key("offset_y_m"), e.offset_y_m, -1e6, 1e6)?;
             within(&key("yaw_rad"), e.yaw_rad, -std::f64::consts::TAU, std::f64::consts::TAU)?;
@@ -194,6 +209,11 @@ pub struct ExternalVehicle {
     /// Rotation from the stack's map frame to the area frame [rad].
     #[serde(default)]
     pub yaw_rad: f64,
+    /// The `header.frame_id` its poses must carry; poses in any other frame are
+    /// refused and counted. Unset: the frame of the first pose accepted, kept for the
+    /// run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frame_id: Option<String>,
 }
 
 impl ExternalVehicle {
@@ -224,6 +244,13 @@ pub struct ExternalConfig {
     /// Payloads waiting for the MAC per vehicle, besides the one it is sending; more are
     /// dropped and counted [frames].
     pub max_queued_payloads: u32,
+    /// A pose whose velocity (an Odometry's twist) is faster than this is implausible:
+    /// dropped and counted [m/s].
+    pub max_speed_mps: f64,
+    /// A pose further from the last pose accepted than `max_speed_mps` times the
+    /// difference of their stamps plus this is implausible: dropped and counted. It is
+    /// the allowance for a localisation correction [m].
+    pub max_jump_m: f64,
 }
 
 impl Default for ExternalConfig {
@@ -234,6 +261,8 @@ impl Default for ExternalConfig {
             poll_interval_ms: 10.0,
             max_payload_bytes: 1500,
             max_queued_payloads: 16,
+            max_speed_mps: 70.0,
+            max_jump_m: 10.0,
         }
     }
 }
@@ -246,6 +275,9 @@ impl ExternalConfig {
         within("external.poll_interval_ms", x.poll_interval_ms, 1.0, 1000.0)?;
         within_u("external.max_payload_bytes", x.max_payload_bytes, 1, MAX_AIR_BYTES)?;
         within_u("external.max_queued_payloads", x.max_queued_payloads, 1, 10_000)?;
+        // The channel refuses a velocity over 200 m/s.
+        within("external.max_speed_mps", x.max_speed_mps, 1.0, 200.0)?;
+        within("external.max_jump_m", x.max_jump_m, 0.0, 10_000.0)?;
 
         Ok(())
     }
@@ -259,6 +291,21 @@ pub fn valid_ros_name(s: &str) -> bool {
         && !s.contains("__")
         && !s.ends_with('_')
         && s.len() <= 64
+}
+
+/// Why `topic` cannot be vehicle `id`'s pose topic: a topic of the emulator's own
+/// protocol or of ROS 2 itself. Under `/v2x/` only `/v2x/<id>/odom` is a pose topic.
+fn protocol_topic(topic: &str, id: &str) -> Option<&'static str> {
+    const ROS: [&str; 5] = ["/clock", "/rosout", "/parameter_events", "/tf", "/tf_static"];
+    if ROS.contains(&topic) {
+        return Some("a topic of ROS 2 itself (/clock, /rosout, /parameter_events, /tf, /tf_static)");
+    }
+    if (topic == "/v2x" || topic.starts_with("/v2x/")) && topic != format!("/v2x/{id}/odom") {
+        return Some(
+            "a topic under /v2x/ belongs to the emulator's protocol; the only pose topic there is /v2x/<id>/odom (the default)",
+        );
+    }
+    None
 }
 
 /// Names the emulator gives its own nodes.

@@ -99,8 +99,58 @@ pub struct ExternalCounts {
     pub payloads_sent: u64,
     /// Decodes of its payload frames, over every receiver [receptions].
     pub payload_receptions: u64,
+    /// Samples of its stack the emulator refused, per reason [samples].
+    pub refused: RefusedCounts,
     #[serde(skip)]
     pub(super) last_pose: Option<SimTime>,
+}
+
+/// Samples of an external vehicle's stack refused, per [`Refusal`] [samples].
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct RefusedCounts {
+    /// Poses from a second writer on the pose topic.
+    pub pose_writer: u64,
+    /// Poses in another frame than the vehicle's.
+    pub pose_frame: u64,
+    /// Poses stamped before the last pose accepted.
+    pub pose_stamp: u64,
+    /// Poses outside the area, too fast, or too far from the last one.
+    pub pose_implausible: u64,
+    /// Pose samples that did not decode or held bad numbers.
+    pub pose_malformed: u64,
+    /// Payloads from a second writer.
+    pub payload_writer: u64,
+    /// Payloads empty, too large, undecodable or with a bad size on air.
+    pub payload_refused: u64,
+    /// Payloads over `external.max_queued_payloads` between two poll instants.
+    pub payload_overflow: u64,
+}
+
+impl RefusedCounts {
+    /// The count of one reason.
+    pub fn get_mut(&mut self, reason: Refusal) -> &mut u64 {
+        match reason {
+            Refusal::PoseWriter => &mut self.pose_writer,
+            Refusal::PoseFrame => &mut self.pose_frame,
+            Refusal::PoseStamp => &mut self.pose_stamp,
+            Refusal::PoseImplausible => &mut self.pose_implausible,
+            Refusal::PoseMalformed => &mut self.pose_malformed,
+            Refusal::PayloadWriter => &mut self.payload_writer,
+            Refusal::PayloadRefused => &mut self.payload_refused,
+            Refusal::PayloadOverflow => &mut self.payload_overflow,
+        }
+    }
+
+    /// The count of one reason.
+    pub fn get(&self, reason: Refusal) -> u64 {
+        let mut c = *self;
+        *c.get_mut(reason)
+    }
+
+    /// Every sample refused, over the reasons [samples].
+    pub fn total(&self) -> u64 {
+        Refusal::ALL.iter().map(|r| self.get(*r)).sum()
+    }
 }
 
 impl ExternalCounts {

@@ -22,11 +22,11 @@ mod counts;
 mod histogram;
 mod report;
 
-pub use counts::{DelayStats, DropCauses, ExternalCounts, FrameCounts, PairCounts, ReceptionCounts};
+pub use counts::{DelayStats, DropCauses, ExternalCounts, FrameCounts, PairCounts, ReceptionCounts, RefusedCounts};
 pub use histogram::Histogram;
 pub use report::{NodeRow, PrrRow, StateRow};
 
-use crate::protocol::{ExternalInput, Frame, FrameKind, NodeId, NodeState};
+use crate::protocol::{ExternalInput, Frame, FrameKind, NodeId, NodeState, Refusal};
 use crate::scenario::Scenario;
 use crate::time::{SimDuration, SimTime};
 use serde::Serialize;
@@ -270,6 +270,7 @@ impl Metrics {
                 e.payloads_received += 1;
                 e.payloads_dropped += u64::from(dropped);
             }
+            ExternalInput::Refused { reason, samples } => *e.refused.get_mut(*reason) += u64::from(*samples),
         }
     }
 

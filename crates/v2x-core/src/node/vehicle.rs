@@ -197,6 +197,7 @@ impl Vehicle {
                 self.out.push_back(Uplink::Input { input, dropped: false });
                 self.out.push_back(Uplink::Kinematics(self.kin));
             }
+            ExternalInput::Refused { .. } => self.out.push_back(Uplink::Input { input, dropped: false }),
             ExternalInput::Payload { data, air_bytes } => {
                 let full = self.payloads.len() >= self.sc.external.max_queued_payloads;
                 self.out.push_back(Uplink::Input { input: input.clone(), dropped: full });

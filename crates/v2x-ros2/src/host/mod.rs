@@ -116,15 +116,10 @@ impl NodeHost {
             }
             uplink_gids.push(up.gid());
             let feed = if sc.is_external(id) {
-                let ev = &sc.external.vehicles[(id - sc.emulated) as usize];
-                let (feed, task) = external::start_feed(
-                    &mut rn,
-                    ev,
-                    sc.external.max_payload_bytes,
-                    sc.external.max_queued_payloads,
-                    shutdown_rx.clone(),
-                )
-                .map_err(|e| Ros2Error::Setup(e.to_string()))?;
+                let k = (id - sc.emulated) as usize;
+                let ev = &sc.external.vehicles[k];
+                let (feed, task) = external::start_feed(&mut rn, &sc, k, shutdown_rx.clone())
+                    .map_err(|e| Ros2Error::Setup(e.to_string()))?;
                 feeds.push(feed.clone());
                 feed_tasks.push(task);
                 Some(ExternalEnds {

@@ -73,17 +73,22 @@ impl ExternalEnds {
         self.feed.lock().ok().and_then(|mut f| f.fresh.take())
     }
 
-    /// Take the newest pose not yet applied, and every payload waiting.
+    /// Take the newest pose not yet applied, and every payload and refusal waiting.
     fn take(&self) -> (Option<ExternalInput>, Vec<ExternalInput>) {
         match self.feed.lock() {
-            Ok(mut f) => (f.fresh.take(), f.payloads.drain(..).collect()),
+            Ok(mut f) => {
+                let mut rest = f.take_refused();
+                rest.extend(f.payloads.drain(..));
+                (f.fresh.take(), rest)
+            }
             Err(_) => (None, Vec::new()),
         }
     }
 
     /// The stack's inputs before vehicle `v` acts: at the start, its first pose (at
     /// t = 0; payloads that came before the start wait for the first poll instant); at
-    /// a poll instant, the newest pose and every payload (stale poses logged once).
+    /// a poll instant, the newest pose, what was refused since the last, and every
+    /// payload (stale poses logged once).
     fn feed(&mut self, id: NodeId, v: &mut Vehicle, kind: StepKind, at: SimTime) {
         match kind {
             StepKind::Start => {
@@ -92,7 +97,7 @@ impl ExternalEnds {
                 }
             }
             StepKind::Step if v.poll_due(at) => {
-                let (pose, payloads) = self.take();
+                let (pose, rest) = self.take();
                 let since = at.saturating_since(self.last_pose).as_secs_f64();
                 match pose {
                     Some(p) => {
@@ -113,7 +118,7 @@ impl ExternalEnds {
                     }
                     None => {}
                 }
-                for p in payloads {
+                for p in rest {
                     v.apply_input(at, p);
                 }
             }
