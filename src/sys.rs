@@ -67,9 +67,9 @@ pub(crate) fn set_bounds(single: u64, total: u64) {
 /// than taking the host's memory).
 pub(crate) struct Guard;
 
-fn refuse(size: usize) {
+fn refuse(size: usize, tail: &[u8]) {
     // No allocation here: format into a stack buffer and write(2) it.
-    let mut buf = [0u8; 200];
+    let mut buf = [0u8; 256];
     let mut len = 0;
     let mut put = |s: &[u8]| {
         let n = s.len().min(buf.len() - len);
@@ -88,25 +88,59 @@ fn refuse(size: usize) {
         }
     }
     put(&digits[k..]);
-    put(b" bytes over this run's memory bound (a forged DDS sample?); aborting\n");
+    put(tail);
     // SAFETY: writing a valid buffer to stderr.
     unsafe {
         libc::write(2, buf.as_ptr().cast(), len);
     }
 }
 
+/// The largest block a DDS thread gets [bytes]: RustDDS allocates a fragmented
+/// sample's whole claimed size when its first fragment arrives, so this is the largest
+/// sample this process accepts. The largest the protocol sends is a scenario of 100 000
+/// vehicles with their positions, a few MB.
+pub(crate) const DDS_SAMPLE_MAX: usize = 64 << 20;
+
+/// Whether the calling thread is one of RustDDS's (its participant event loop, which
+/// assembles fragments, or its discovery thread): by the OS thread name, read into a
+/// stack buffer (no allocation).
+fn dds_thread() -> bool {
+    let mut name = [0u8; 16];
+    // SAFETY: the buffer is valid for its length; pthread_self is the calling thread.
+    let ok = unsafe { libc::pthread_getname_np(libc::pthread_self(), name.as_mut_ptr().cast(), name.len()) } == 0;
+    ok && name.starts_with(b"RustDDS")
+}
+
+/// Refuse an allocation of `size` bytes. On a DDS thread (what a forged sample reaches),
+/// the thread is held for good, and the run told ([`budget::note_refused`]): it stops
+/// at once with its outputs so far, naming the cause, and the process exits without
+/// waiting for that thread. Elsewhere the refusal stands, and the process aborts.
+fn refuse_or_hold(size: usize) {
+    if dds_thread() {
+        refuse(size, b" bytes over this run's memory bound to a DDS thread (a forged DATA_FRAG?): that thread is held, the run stops with its outputs so far\n");
+        budget::note_refused(size as u64);
+        loop {
+            // SAFETY: sleep(3) has no preconditions.
+            unsafe {
+                libc::sleep(3600);
+            }
+        }
+    }
+    refuse(size, b" bytes over this run's memory bound (a forged DDS sample?); aborting\n");
+}
+
 /// May a block of `size` bytes be allocated, `freed` bytes of a counted block being
 /// given back at the same time (a realloc)? Counts it if so.
 fn admit(size: usize, freed: usize) -> bool {
-    if size > SINGLE.load(Ordering::Relaxed) {
-        refuse(size);
+    if size > SINGLE.load(Ordering::Relaxed) || (size > DDS_SAMPLE_MAX && dds_thread()) {
+        refuse_or_hold(size);
         return false;
     }
     if size >= COUNTED_FROM {
         let live = LIVE.fetch_add(size, Ordering::Relaxed);
         if live.saturating_sub(freed).saturating_add(size) > TOTAL.load(Ordering::Relaxed) {
             LIVE.fetch_sub(size, Ordering::Relaxed);
-            refuse(size);
+            refuse_or_hold(size);
             return false;
         }
     }

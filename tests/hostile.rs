@@ -86,24 +86,28 @@ fn rss_kb(pid: u32) -> Option<u64> {
     s.lines().find(|l| l.starts_with("VmRSS:"))?.split_whitespace().nth(1)?.parse().ok()
 }
 
-/// One 72-byte DATA_FRAG claiming a 3.75 GB sample, from no participant, to the
-/// discovery port: the allocation guard refuses it, and the process ends at once,
-/// saying why, without ever holding more than a few hundred MB.
-#[test]
-fn one_forged_data_frag_packet_cannot_take_the_hosts_memory() {
+/// Forged DATA_FRAG packets (72 bytes each, from no participant, to the discovery port)
+/// claiming `sample_bytes` each, `count` of them, against a 4-vehicle run: the run ends
+/// at once with exit 2, its outputs so far written and marked partial, and a message
+/// that names the cause; the peak RSS seen (kB) is returned.
+fn datafrag_bombed(domain: u16, sample_bytes: u64, count: u32) -> u64 {
     let d = tempfile::tempdir().unwrap();
-    let domain = 120;
+    let out = d.path().join("bombed");
     let mut run = on_domain(bin(), domain);
     run.args(["run", "--transport", "ros2", "--vehicles", "4", "--duration", "60", "--pace", "1", "--quiet", "--out"])
-        .arg(d.path().join("bombed"))
+        .arg(&out)
         .stdout(Stdio::null())
-        .env("RUST_LOG", "warn,v2x_emu=info")
         .stderr(std::fs::File::create(d.path().join("bomb.log")).unwrap());
     let child = run.spawn().unwrap();
     let pid = child.id();
     std::thread::sleep(Duration::from_secs(2));
     let bomb = root().join("tests/attacks/datafrag_bomb.py");
-    let st = Command::new("python3").arg(bomb).args(["--domain", &domain.to_string()]).status().unwrap();
+    let st = Command::new("python3")
+        .arg(bomb)
+        .args(["--domain", &domain.to_string(), "--sample-bytes", &sample_bytes.to_string()])
+        .args(["--count", &count.to_string()])
+        .status()
+        .unwrap();
     assert!(st.success());
     let mut peak = 0;
     let t0 = Instant::now();
@@ -114,11 +118,36 @@ fn one_forged_data_frag_packet_cannot_take_the_hosts_memory() {
         }
         std::thread::sleep(Duration::from_millis(20));
     }
-    let o = finish(child, std::time::Duration::from_secs(60));
+    let o = finish(child, std::time::Duration::from_secs(30));
     let e = std::fs::read_to_string(d.path().join("bomb.log")).unwrap();
-    assert!(e.contains("refused an allocation of 3750000000 bytes"), "{}", &e[..e.len().min(2000)]);
-    assert!(!o.status.success());
+    let head = &e[..e.len().min(3000)];
+    assert_eq!(o.status.code(), Some(2), "not a clean stop: {head}");
+    assert!(e.contains("a DDS thread of this process asked for") && e.contains("forged DATA_FRAG"), "{head}");
+    assert!(e.contains("outputs gathered so far written, marked partial"), "{head}");
+    assert!(e.lines().count() < 20, "{head}");
+    let s = summary(&out);
+    assert_eq!(s["partial"], serde_json::json!(true), "{s}");
+    assert!(s["simulated_s"].as_f64().unwrap() > 0.5, "{s}");
+    for f in ["timeseries.csv", "nodes.csv", "transport.json", "external_inputs.jsonl"] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    peak
+}
+
+/// One DATA_FRAG claiming a 3.75 GB sample: refused (over the run's bound), and the run
+/// stops cleanly without ever holding more than a few hundred MB.
+#[test]
+fn one_forged_data_frag_packet_ends_the_run_cleanly_with_its_outputs() {
+    let peak = datafrag_bombed(120, 3_750_000_000, 1);
     assert!(peak < 512 * 1024, "peak RSS {peak} kB");
+}
+
+/// Ten claiming 200 MB each (under the run's bound one by one, 2 GB together): the first
+/// is over the largest sample a DDS thread gets (64 MB), and nothing adds up.
+#[test]
+fn forged_data_frag_claims_do_not_add_up() {
+    let peak = datafrag_bombed(121, 200_000_000, 10);
+    assert!(peak < 256 * 1024, "peak RSS {peak} kB");
 }
 
 /// A keystore of examples/sros2-keystore.sh in `dir` with `enclaves` (ENCLAVE[=ROLE]).

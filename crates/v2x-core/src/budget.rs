@@ -38,6 +38,25 @@ impl MemoryEstimate {
     }
 }
 
+/// The size of an allocation the process's guard refused to a DDS thread, which it then
+/// held [bytes]; 0 while none was.
+static REFUSED: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// Note that the allocation guard refused `bytes` to a DDS thread and holds that thread
+/// (the binary's guard calls this, allocation-free): the run must stop, with its outputs
+/// so far, without waiting on DDS.
+pub fn note_refused(bytes: u64) {
+    REFUSED.store(bytes.max(1), std::sync::atomic::Ordering::SeqCst);
+}
+
+/// The allocation refused to a DDS thread, if one was [bytes].
+pub fn refused() -> Option<u64> {
+    match REFUSED.load(std::sync::atomic::Ordering::SeqCst) {
+        0 => None,
+        b => Some(b),
+    }
+}
+
 /// Bytes for people: "12.3 MB", "4.1 GB".
 pub fn human(b: u64) -> String {
     match b {

@@ -57,6 +57,15 @@ pub enum Ros2Error {
         /// Timeout [s].
         timeout_s: f64,
     },
+    /// The allocation guard refused a DDS thread an allocation over the run's memory
+    /// bound, and holds that thread: this process's DDS is stopped.
+    #[error("{}a DDS thread of this process asked for {bytes} bytes, over the run's memory bound (a forged DATA_FRAG claiming a huge sample?); the thread is held and the run stopped", .t.map(|t| format!("at t = {t}: ")).unwrap_or_default())]
+    MemoryRefused {
+        /// The allocation refused [bytes].
+        bytes: u64,
+        /// Simulated instant the run stopped at (the channel's).
+        t: Option<v2x_core::time::SimTime>,
+    },
     /// A node host: several runs on the domain and no `--run-id`.
     #[error("several runs on this domain ({runs}): pass --run-id")]
     ManyRuns {

@@ -51,7 +51,7 @@ pub use options::{NodesOptions, OnNodeLoss, Pace, Ros2Options};
 pub use process::{current_cpu, ensure_fd_limit, FDS_BASE, FDS_PER_NODE};
 pub use wire::IdSpec;
 
-use process::{runtime, Pinned};
+use process::Pinned;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 use v2x_core::protocol::NodeId;
@@ -76,7 +76,7 @@ pub fn run(
     check_paced(&sc, opts.pace)?;
     ensure_fd_limit(u64::from(sc.nodes()))?;
     let _pinned = Pinned::to(opts.pin_cpu)?;
-    runtime()?.block_on(async {
+    process::block_on(async {
         let ctx = dds::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
         // One process: the secret never leaves it.
@@ -112,7 +112,12 @@ pub fn run(
         }
         let mut result = chan.run(&ctx, stop, progress).await;
         let feeds = hosted.as_ref().map(host::NodeHost::feed_stats).unwrap_or_default();
-        if let Some(h) = hosted {
+        if v2x_core::budget::refused().is_some() {
+            // A DDS thread is held: dropping the participant would wait for it for good.
+            // The process ends soon after its outputs are written.
+            std::mem::forget(hosted);
+            std::mem::forget(ctx);
+        } else if let Some(h) = hosted {
             h.shutdown().await;
         }
         match &mut result {
@@ -121,7 +126,7 @@ pub fn run(
             Err(_) => {}
         }
         result
-    })
+    })?
 }
 
 /// External vehicles need a paced run.
@@ -143,7 +148,7 @@ pub fn run_channel(
 ) -> Result<(RunResult, TransportStats), Failure> {
     check_paced(&sc, opts.pace)?;
     let _pinned = Pinned::to(opts.pin_cpu)?;
-    runtime()?.block_on(async {
+    process::block_on(async {
         let ctx = dds::context(opts.domain_id, opts.discovery).map_err(setup("DDS participant"))?;
         let run_id = opts.run_id.clone().unwrap_or_else(wire::new_run_id);
         let mut opts = opts;
@@ -160,8 +165,13 @@ pub fn run_channel(
         }
         let mut chan = channel::ChannelSide::new(&ctx, sc.clone(), run_id, &opts)?;
         chan.set_sinks(sinks);
-        chan.run(&ctx, stop, progress).await
-    })
+        let result = chan.run(&ctx, stop, progress).await;
+        if v2x_core::budget::refused().is_some() {
+            // A DDS thread is held: dropping the participant would wait for it for good.
+            std::mem::forget(ctx);
+        }
+        result
+    })?
 }
 
 /// What a node host did.
@@ -179,5 +189,5 @@ pub struct NodesReport {
 /// the channel, hosts the nodes until the channel ends the run, and leaves. `stop`
 /// (SIGTERM, Ctrl-C) makes it leave at once.
 pub fn run_nodes(ids: IdSpec, opts: NodesOptions, stop: Arc<AtomicBool>) -> Result<NodesReport, Ros2Error> {
-    runtime()?.block_on(host::run_remote(ids, opts, stop))
+    process::block_on(host::run_remote(ids, opts, stop))?
 }

@@ -12,7 +12,8 @@
 //! not ours.
 
 use crate::dds::{self, Discovery};
-use crate::{runtime, setup, Pinned, Ros2Error};
+use crate::process::runtime;
+use crate::{setup, Pinned, Ros2Error};
 use futures::StreamExt;
 use std::time::{Duration, Instant};
 use v2x_msgs as msgs;

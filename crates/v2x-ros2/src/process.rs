@@ -89,6 +89,18 @@ pub fn ensure_fd_limit(hosted: u64) -> Result<(), Ros2Error> {
     Ok(())
 }
 
+/// Run `f` to its end on a fresh [`runtime`]. If the allocation guard holds a DDS
+/// thread by then, the runtime is leaked rather than dropped: dropping it would drop
+/// the tasks' DDS endpoints, each waiting for the held thread.
+pub(crate) fn block_on<F: std::future::Future>(f: F) -> Result<F::Output, Ros2Error> {
+    let rt = runtime()?;
+    let out = rt.block_on(f);
+    if v2x_core::budget::refused().is_some() {
+        std::mem::forget(rt);
+    }
+    Ok(out)
+}
+
 pub(crate) fn runtime() -> Result<tokio::runtime::Runtime, Ros2Error> {
     tokio::runtime::Builder::new_multi_thread()
         .worker_threads(1)

@@ -315,6 +315,9 @@ impl ChannelSide {
             out.reached = t;
             return false;
         }
+        if memory_stop(t, out) {
+            return false;
+        }
         while pacer.wait(t, &self.ends, stats).await == Wait::Slept {
             // A node lost while the run waits for its pace is noticed here too.
             if let Some(gone) = self.lost_now(&sim.coord, live, None) {
@@ -357,6 +360,9 @@ impl ChannelSide {
             out.tainted_stop = true;
             out.partial = true;
             out.reached = t;
+            return false;
+        }
+        if memory_stop(t, out) {
             return false;
         }
         if let Some(&id) = sent.iter().find(|&&id| !sim.coord.has_answered(id)) {
@@ -562,10 +568,16 @@ impl ChannelSide {
         stats.node_anomalies = self.peers.iter().map(|p| u64::from(p.anomalies_reported)).sum();
         stats.unauthenticated += live.unauthenticated();
         stats.tainted = stats.node_anomalies > 0 || stats.answers_to_unsent_steps > 0 || stats.membership_conflicts > 0;
-        let _ = self.ends.clock_pub.async_publish(msgs::Clock { clock: final_t.into() }).await;
-        // The final statistics, live as in the recording.
-        let _ = self.ends.stats_pub.async_publish(pacing::stats_msg(final_t, &sim.engine, out.lag_s)).await;
-        live.finish().await;
+        // With a DDS thread held, nothing more goes through DDS (it could wait for good).
+        if v2x_core::budget::refused().is_none() {
+            let _ = self.ends.clock_pub.async_publish(msgs::Clock { clock: final_t.into() }).await;
+            // The final statistics, live as in the recording.
+            let _ = self.ends.stats_pub.async_publish(pacing::stats_msg(final_t, &sim.engine, out.lag_s)).await;
+            live.finish().await;
+        } else {
+            // Endpoints dropped now would each wait for the held thread, and log it.
+            std::mem::forget(live);
+        }
         for &(id, at) in &out.lost {
             tracing::warn!(run = %self.run_id, node = %self.peers[id as usize].name, "node lost at t = {at}");
         }
@@ -583,6 +595,9 @@ impl ChannelSide {
             sink_reports,
             sink_error,
         };
+        if v2x_core::budget::refused().is_some() {
+            std::mem::forget(self);
+        }
         match out.result {
             Ok(()) => Ok((run, stats)),
             Err(e) => {
@@ -608,7 +623,8 @@ impl ChannelSide {
         while missing > 0 {
             let now = Instant::now();
             let left = until.saturating_duration_since(now);
-            if left.is_zero() {
+            // A held DDS thread answers nothing: the caller ends the run.
+            if left.is_zero() || v2x_core::budget::refused().is_some() {
                 return None;
             }
             if now >= resend_at {
@@ -624,7 +640,7 @@ impl ChannelSide {
                 }
                 resend_at = now + RESEND_AFTER;
             }
-            let wait = left.min(resend_at.saturating_duration_since(now));
+            let wait = left.min(resend_at.saturating_duration_since(now)).min(RESEND_AFTER);
             let item = match tokio::time::timeout(wait, stream.next()).await {
                 Ok(Some(item)) => item,
                 Ok(None) => return None,
@@ -691,4 +707,14 @@ impl ChannelSide {
         coord.answer(id, answer);
         true
     }
+}
+
+/// Whether the allocation guard holds a DDS thread of this process: then the run ends at
+/// `t` (not processed), its outputs so far marked partial, the cause in `out`.
+fn memory_stop(t: SimTime, out: &mut Outcome) -> bool {
+    let Some(bytes) = v2x_core::budget::refused() else { return false };
+    out.fail(Ros2Error::MemoryRefused { bytes, t: Some(t) });
+    out.partial = true;
+    out.reached = t;
+    true
 }

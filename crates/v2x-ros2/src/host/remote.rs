@@ -72,6 +72,11 @@ pub(crate) async fn run_remote(
 
     let ctx_run = RunCtx { run_id: &run_id, key: &key, sc: &sc, names: &names, chan: &chan };
     let outcome = serve(&mut host, &mb_sub, &hb_sub, &ctx_run, &opts, &stop).await;
+    if v2x_core::budget::refused().is_some() {
+        // A DDS thread is held: dropping the participant would wait for it for good.
+        std::mem::forget((host, sc_sub, mb_sub, hb_sub, hn, ctx));
+        return outcome.map(|finished| NodesReport { run_id, nodes: names, finished });
+    }
     host.shutdown().await;
     // The streams, then the subscriptions, then the host node drop, in that order.
     outcome.map(|finished| NodesReport { run_id, nodes: names, finished })
@@ -195,6 +200,9 @@ async fn serve(
     loop {
         tokio::select! {
             _ = tick.tick() => {
+                if let Some(bytes) = v2x_core::budget::refused() {
+                    break Err(Ros2Error::MemoryRefused { bytes, t: None });
+                }
                 if stop.load(Ordering::Relaxed) {
                     tracing::warn!(run = %run_id, "leaving on a signal");
                     break Ok(false);
