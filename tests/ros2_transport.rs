@@ -335,3 +335,54 @@ fn a_waiting_observer_sees_every_statistic_from_the_first_to_the_final() {
     assert!((stamps[stamps.len() - 1] - 3.0).abs() < 1e-9, "the final statistics (3 s) arrived: {stamps:?}");
     assert_eq!(stamps.len(), 30, "every 100 ms and the end, once: {stamps:?}");
 }
+
+/// Domains that cannot reach each other, and a neighbour that can: a run on domain 197
+/// with Cyclone DDS readers of /clock beside it. The tests' peers (unicast probes up to
+/// participant index 100) on domain 196 read nothing of it; a reader on 197 reads it,
+/// and /clock never goes back; a reader on 196 probing up to index 120 reaches 197's
+/// discovery port (RustDDS cannot refuse it): the run finds it, names it, counts it.
+#[test]
+fn test_domains_cannot_reach_each_other_and_a_neighbour_that_can_is_counted() {
+    let have = Command::new("python3").args(["-c", "import cyclonedds"]).status().is_ok_and(|s| s.success());
+    if !have {
+        assert!(
+            std::env::var("V2X_REQUIRE_INTEROP").is_err(),
+            "V2X_REQUIRE_INTEROP is set but python3 cannot import cyclonedds"
+        );
+        eprintln!("skipped: python3 with cyclonedds not installed (tests/setup.sh)");
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let out = d.path().join("run");
+    let reader = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/interop/neighbour_reader.py");
+    let script = format!(
+        "ROS_DOMAIN_ID=197 '{bin}' run --transport ros2 --vehicles 10 --duration 8 --pace 1 --quiet --out '{out}' 2> '{out}.log' & \
+         sleep 0.5; r='{reader}'; python3 \"$r\" 196 100 7 > '{out}.a' & python3 \"$r\" 197 100 7 > '{out}.b' & \
+         python3 \"$r\" 196 120 7 > '{out}.c'; wait; cat '{out}.a' '{out}.b' '{out}.c'",
+        bin = bin(),
+        out = out.display(),
+        reader = reader.display()
+    );
+    let o = dds("bash").args(["-c", &script]).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{text}\n{}", String::from_utf8_lossy(&o.stderr));
+    let lines: Vec<serde_json::Value> = text.lines().filter_map(|l| serde_json::from_str(l).ok()).collect();
+    assert_eq!(lines.len(), 3, "{text}");
+    let log = std::fs::read_to_string(format!("{}.log", out.display())).unwrap();
+    let t: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("transport.json")).unwrap_or_else(|e| panic!("{e}: {log}")),
+    )
+    .unwrap();
+    let own: Vec<&serde_json::Value> = lines.iter().filter(|l| l["domain"] == 197).collect();
+    assert!(own[0]["samples"].as_u64().unwrap() > 100, "{text}");
+    assert_eq!(own[0]["clock_went_back"], 0, "{text}");
+    let near: Vec<&serde_json::Value> = lines.iter().filter(|l| l["domain"] == 196).collect();
+    // One of the two readers on 196 reads nothing (index 100); the other (index 120)
+    // reaches the run, and the run says so.
+    let reads: Vec<u64> = near.iter().map(|l| l["samples"].as_u64().unwrap()).collect();
+    assert!(reads.contains(&0), "a reader of domain 196 with the tests' peers read the run on 197: {text}");
+    assert_eq!(t["foreign_domain_participants"], 1, "{t}\n{log}");
+    assert_eq!(log.lines().filter(|l| l.contains("a participant of DDS domain 196")).count(), 1, "{log}");
+    let s = summary(&out);
+    assert_eq!(s["partial"], false);
+}

@@ -200,6 +200,10 @@ pub struct TransportStats {
     /// Protocol messages of this run without a valid tag of the run secret: hellos,
     /// answers and heartbeats of processes that do not hold it (dropped).
     pub unauthenticated: u64,
+    /// Participants of other DDS domains that reached this run (their locators are ports
+    /// of another domain's range): they could read the user-facing topics
+    /// (`crate::neighbours`) [participants].
+    pub foreign_domain_participants: u64,
     /// Nodes claimed by two processes that both hold the secret (ends the run, tainted).
     pub membership_conflicts: u64,
     /// Answers to a step already answered (resends; dropped, harmless).

@@ -39,6 +39,7 @@ mod echo;
 mod error;
 pub mod external;
 mod host;
+mod neighbours;
 mod options;
 pub mod pingpong;
 mod process;

@@ -494,6 +494,12 @@ pub fn name_list(sc: &Scenario, ids: impl IntoIterator<Item = NodeId>) -> String
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn refusal_logs_are_rate_limited() {
+        let logged: Vec<u64> = (1..=5000).filter(|&n| noisy(n)).collect();
+        assert_eq!(logged, [1, 2, 3, 4, 5, 1000, 2000, 3000, 4000, 5000]);
+    }
+
     use super::*;
 
     #[test]

@@ -333,7 +333,8 @@ mod tests {
             let text = format!("[[vehicles.external]]\nid = \"ego\"\npose_topic = \"{topic}\"\n");
             Config::from_toml_str(&text, "t").and_then(|c| c.validate()).map_err(|e| e.to_string())
         };
-        for t in ["/v2x/uplink", "/v2x/downlink/veh_0", "/clock", "/v2x/ego/tx", "/v2x/channel/stats", "/tf", "/rosout"] {
+        for t in ["/v2x/uplink", "/v2x/downlink/veh_0", "/clock", "/v2x/ego/tx", "/v2x/channel/stats", "/tf", "/rosout"]
+        {
             let e = cfg(t).unwrap_err();
             assert!(e.contains("vehicles.external[0].pose_topic"), "{t}: {e}");
         }
@@ -342,9 +343,17 @@ mod tests {
         let two = "[[vehicles.external]]\nid = \"a\"\npose_topic = \"/odom\"\n[[vehicles.external]]\nid = \"b\"\npose_topic = \"/odom\"\n";
         let e = Config::from_toml_str(two, "t").unwrap().validate().unwrap_err().to_string();
         assert!(e.contains("vehicles.external[1].pose_topic") && e.contains("its own pose topic"), "{e}");
-        let e = Config::from_toml_str("[external]\nmax_speed_mps = 500.0\n", "t").unwrap().validate().unwrap_err().to_string();
+        let e = Config::from_toml_str("[external]\nmax_speed_mps = 500.0\n", "t")
+            .unwrap()
+            .validate()
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("external.max_speed_mps"), "{e}");
-        let e = Config::from_toml_str("[[vehicles.external]]\nid = \"a\"\nframe_id = \"\"\n", "t").unwrap().validate().unwrap_err().to_string();
+        let e = Config::from_toml_str("[[vehicles.external]]\nid = \"a\"\nframe_id = \"\"\n", "t")
+            .unwrap()
+            .validate()
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("frame_id"), "{e}");
     }
 

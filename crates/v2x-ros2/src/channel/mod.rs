@@ -179,6 +179,7 @@ impl ChannelSide {
             return Err(Ros2Error::Setup("the channel side runs once".into()).into());
         };
         let live = Liveness::start(hb_pub, hb_sub, &self.run_id, &self.key);
+        let neighbours = crate::neighbours::NeighbourWatch::start(ctx, self.opts.domain_id);
         let config_json =
             serde_json::to_string(self.sc.config()).map_err(|e| Ros2Error::Setup(format!("scenario: {e}")))?;
         let mut announce = msgs::Scenario {
@@ -242,6 +243,7 @@ impl ChannelSide {
         out.lag_s = pacer.lag_s;
         let final_t = if out.partial { out.reached } else { self.sc.end };
         self.end_nodes(&mut sim, &mut up_stream, &live, &mut stats, &mut out, final_t).await;
+        stats.foreign_domain_participants = neighbours.count();
         self.finish(sim, live, stats, out, final_t, started).await
     }
 
