@@ -222,13 +222,7 @@ fn with_security_only_enrolled_peers_read_and_results_are_unchanged() {
 #[cfg(feature = "security")]
 #[test]
 fn with_security_an_unenrolled_cyclone_peer_reads_nothing_and_changes_nothing() {
-    let have = Command::new("python3").args(["-c", "import cyclonedds"]).status().is_ok_and(|s| s.success());
-    if !have {
-        assert!(
-            std::env::var("V2X_REQUIRE_INTEROP").is_err(),
-            "V2X_REQUIRE_INTEROP is set but python3 cannot import cyclonedds"
-        );
-        eprintln!("skipped: python3 with cyclonedds not installed (tests/setup.sh)");
+    if !common::python_peer("cyclonedds") {
         return;
     }
     let d = tempfile::tempdir().unwrap();

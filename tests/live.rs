@@ -9,22 +9,13 @@
 
 mod common;
 
-use common::bin;
+use common::{bin, netns_bash, python_peer};
 use std::path::Path;
 use std::process::Command;
 
 #[test]
 fn a_websocket_client_receives_and_decodes_the_live_scene() {
-    let have = Command::new("python3")
-        .args(["-c", "import websockets, google.protobuf, mcap_ros2"])
-        .status()
-        .is_ok_and(|s| s.success());
-    if !have {
-        assert!(
-            std::env::var("V2X_REQUIRE_INTEROP").is_err(),
-            "V2X_REQUIRE_INTEROP is set but websockets, protobuf or mcap-ros2-support is missing (tests/setup.sh)"
-        );
-        eprintln!("skipped: python3 websockets, protobuf and mcap-ros2-support not installed (tests/setup.sh)");
+    if !python_peer("websockets, google.protobuf, mcap_ros2") {
         return;
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -36,15 +27,7 @@ fn a_websocket_client_receives_and_decodes_the_live_scene() {
         bin = bin(),
         client = client.display()
     );
-    let mut c = if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
-        Command::new("bash")
-    } else {
-        let mut c = Command::new(root.join("../shared/tools/lo-netns"));
-        c.arg("bash");
-        c
-    };
-    c.env("ROS_DOMAIN_ID", "152").args(["-c", &script]);
-    let o = c.output().unwrap();
+    let o = netns_bash(&script).env("ROS_DOMAIN_ID", "152").output().unwrap();
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(
         o.status.success() && text.contains("\n0 failed"),
@@ -59,10 +42,7 @@ fn a_websocket_client_receives_and_decodes_the_live_scene() {
 /// is a handful of log lines.
 #[test]
 fn stalled_and_extra_viewers_cost_the_run_nothing() {
-    let have = Command::new("python3").args(["-c", "import websockets"]).status().is_ok_and(|s| s.success());
-    if !have {
-        assert!(std::env::var("V2X_REQUIRE_INTEROP").is_err(), "V2X_REQUIRE_INTEROP is set but websockets is missing");
-        eprintln!("skipped: python3 websockets not installed (tests/setup.sh)");
+    if !python_peer("websockets") {
         return;
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -77,15 +57,7 @@ fn stalled_and_extra_viewers_cost_the_run_nothing() {
         out = out.display(),
         client = client.display()
     );
-    let mut c = if std::env::var("V2X_IN_LO_NETNS").as_deref() == Ok("1") {
-        Command::new("bash")
-    } else {
-        let mut c = Command::new(root.join("../shared/tools/lo-netns"));
-        c.arg("bash");
-        c
-    };
-    c.env("ROS_DOMAIN_ID", "153").args(["-c", &script]);
-    let o = c.output().unwrap();
+    let o = netns_bash(&script).env("ROS_DOMAIN_ID", "153").output().unwrap();
     let text = String::from_utf8_lossy(&o.stdout);
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "the run or the viewers failed:\n{text}\n{err}");
@@ -99,12 +71,13 @@ fn stalled_and_extra_viewers_cost_the_run_nothing() {
     assert!(spam >= 100, "{r}");
     let stdout = std::fs::read_to_string(format!("{}.stdout", out.display())).unwrap();
     let line = stdout.lines().find(|l| l.contains("live view on port")).unwrap_or_else(|| panic!("{stdout}"));
-    // Admitted: the script's probe, the flooder and the stalled viewers.
-    let want = format!(
-        "{} viewers admitted ({refused} refused over --foxglove-max-clients, {admitted} disconnected for not reading)",
-        admitted + 2
-    );
+    // Admitted: the script's probe, the flooder and the stalled viewers. Each stalled
+    // viewer is closed (above): by the door when a write waits out the idle timeout, or
+    // by the server first when the viewer stops answering it.
+    let want = format!("{} viewers admitted ({refused} refused over --foxglove-max-clients, ", admitted + 2);
     assert!(line.contains(&want), "{line}\nwanted: {want}");
+    let by_door: u64 = line.split(", ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();
+    assert!((1..=admitted).contains(&by_door), "{line}");
     let dropped: u64 = line.split(", ").last().unwrap().split(' ').next().unwrap().parse().unwrap();
     assert!(dropped > 0, "{line}");
     // The flood of one log line per message is a few lines: the first five, then one per thousand.

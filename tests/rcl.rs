@@ -21,7 +21,7 @@ mod common;
 
 use common::{bin, finish, inside_lo_netns, json, ok, root, spawn, v2x_on};
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output};
 use std::time::Duration;
 
 /// The rclpy venv and the colcon workspace, if set up.
@@ -356,6 +356,23 @@ fn lines_with(text: &[u8], what: &str) -> usize {
     String::from_utf8_lossy(text).lines().filter(|l| l.contains(what)).count()
 }
 
+/// A real-time run of `cfg` into `out` on `domain`, beside rclpy stacks of
+/// examples/external_vehicle.py with `stacks` arguments: every process must succeed;
+/// the run's output.
+fn run_with_stacks(st: &(PathBuf, PathBuf), domain: u16, cfg: &Path, out: &Path, stacks: &[Vec<String>]) -> Output {
+    let emu = spawn(v2x_on(
+        domain,
+        &["run", "--config", cfg.to_str().unwrap(), "--pace", "realtime", "--out", out.to_str().unwrap()],
+    ));
+    let pys: Vec<_> = stacks.iter().map(|a| spawn(python(st, domain, "examples/external_vehicle.py", a))).collect();
+    let e = finish(emu, Duration::from_secs(90));
+    ok(&e, "v2x-emu run");
+    for (k, p) in pys.into_iter().enumerate() {
+        ok(&finish(p, Duration::from_secs(90)), &format!("rclpy stack {k}"));
+    }
+    e
+}
+
 #[test]
 fn a_second_stack_on_the_pose_topic_is_refused_named_and_replayed() {
     if !inside_lo_netns("a_second_stack_on_the_pose_topic_is_refused_named_and_replayed") {
@@ -365,36 +382,16 @@ fn a_second_stack_on_the_pose_topic_is_refused_named_and_replayed() {
     let d = tempfile::tempdir().unwrap();
     let cfg = scenario(d.path(), 6, 8.0, false);
     let out = d.path().join("run");
-    let emu = spawn(v2x_on(
-        45,
-        &["run", "--config", cfg.to_str().unwrap(), "--pace", "realtime", "--out", out.to_str().unwrap()],
-    ));
     let report = d.path().join("report.json");
     let topic = "/localization/kinematic_state";
-    let py =
-        spawn(python(&st, 45, "examples/external_vehicle.py", &stack_args(&report, "reliable", "odometry", topic)));
     // A second stack joins at 1.5 s: another path (a line 130 m away), its own payloads.
-    let intruder_args = [
-        "--id",
-        "ego",
-        "--name",
-        "intruder",
-        "--topic",
-        topic,
-        "--path",
-        "line",
-        "--begin-at",
-        "1.5",
-        "--payload-every",
-        "0.1",
-    ];
-    let intruder = spawn(python(&st, 45, "examples/external_vehicle.py", &intruder_args.map(String::from)));
-    let e = finish(emu, Duration::from_secs(90));
-    let p = finish(py, Duration::from_secs(90));
-    let i = finish(intruder, Duration::from_secs(90));
-    ok(&e, "v2x-emu run");
-    ok(&p, "the rclpy stack");
-    ok(&i, "the second stack");
+    let intruder = ["--id", "ego", "--name", "intruder", "--topic", topic, "--path", "line", "--begin-at", "1.5"]
+        .iter()
+        .chain(&["--payload-every", "0.1"])
+        .map(std::string::ToString::to_string)
+        .collect();
+    let first = stack_args(&report, "reliable", "odometry", topic);
+    let e = run_with_stacks(&st, 45, &cfg, &out, &[first, intruder]);
     // The first stack's vehicle follows its path, as the replay does.
     check_run(&out, &report, 6);
     let s = json(&out.join("summary.json"));
@@ -425,20 +422,12 @@ fn implausible_poses_are_dropped_counted_and_logged_once_per_episode() {
     let d = tempfile::tempdir().unwrap();
     let cfg = scenario(d.path(), 6, 8.0, false);
     let out = d.path().join("run");
-    let emu = spawn(v2x_on(
-        46,
-        &["run", "--config", cfg.to_str().unwrap(), "--pace", "realtime", "--out", out.to_str().unwrap()],
-    ));
     let report = d.path().join("report.json");
     let mut args = stack_args(&report, "reliable", "odometry", "/localization/kinematic_state");
     for f in ["teleport@2.0-2.5", "frame@3.0-3.3", "stamp_back@4.0-4.3", "fast@5.0-5.3"] {
         args.extend(["--fault".to_string(), f.to_string()]);
     }
-    let py = spawn(python(&st, 46, "examples/external_vehicle.py", &args));
-    let e = finish(emu, Duration::from_secs(90));
-    let p = finish(py, Duration::from_secs(90));
-    ok(&e, "v2x-emu run");
-    ok(&p, "the rclpy stack");
+    let e = run_with_stacks(&st, 46, &cfg, &out, &[args]);
     let r = json(&report);
     for k in ["teleport", "frame", "stamp_back", "fast"] {
         assert!(r["faulty_poses"][k].as_u64().unwrap_or(0) >= 3, "the stack sent few {k} poses: {}", r["faulty_poses"]);

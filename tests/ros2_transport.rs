@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{bin, dds, science, summary};
+use common::{bin, dds, python_peer, science, summary};
 use std::path::Path;
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
@@ -188,13 +188,7 @@ fn realtime_pace_follows_the_wall_clock() {
 
 #[test]
 fn independent_dds_reader_decodes_our_topics_and_attacks_change_nothing() {
-    let have = Command::new("python3").args(["-c", "import cyclonedds"]).status().is_ok_and(|s| s.success());
-    if !have {
-        assert!(
-            std::env::var("V2X_REQUIRE_INTEROP").is_err(),
-            "V2X_REQUIRE_INTEROP is set but python3 cannot import cyclonedds"
-        );
-        eprintln!("skipped: python3 with cyclonedds not installed (pip install cyclonedds)");
+    if !python_peer("cyclonedds") {
         return;
     }
     let d = tempfile::tempdir().unwrap();
@@ -343,13 +337,7 @@ fn a_waiting_observer_sees_every_statistic_from_the_first_to_the_final() {
 /// discovery port (RustDDS cannot refuse it): the run finds it, names it, counts it.
 #[test]
 fn test_domains_cannot_reach_each_other_and_a_neighbour_that_can_is_counted() {
-    let have = Command::new("python3").args(["-c", "import cyclonedds"]).status().is_ok_and(|s| s.success());
-    if !have {
-        assert!(
-            std::env::var("V2X_REQUIRE_INTEROP").is_err(),
-            "V2X_REQUIRE_INTEROP is set but python3 cannot import cyclonedds"
-        );
-        eprintln!("skipped: python3 with cyclonedds not installed (tests/setup.sh)");
+    if !python_peer("cyclonedds") {
         return;
     }
     let d = tempfile::tempdir().unwrap();

@@ -41,6 +41,29 @@ pub fn test_secret(domain: u16) -> String {
     format!("v2x-test-run-secret-{domain}")
 }
 
+/// Whether python3 imports `modules` (a test's independent peer, from tests/setup.sh).
+/// Without them a test says so and passes, unless `V2X_REQUIRE_INTEROP` is set (CI sets
+/// it): then it fails, naming them.
+pub fn python_peer(modules: &str) -> bool {
+    let have = Command::new("python3").args(["-c", &format!("import {modules}")]).status().is_ok_and(|s| s.success());
+    if !have {
+        assert!(
+            std::env::var("V2X_REQUIRE_INTEROP").is_err(),
+            "V2X_REQUIRE_INTEROP is set but python3 cannot import {modules} (tests/setup.sh)"
+        );
+        eprintln!("skipped: python3 cannot import {modules} (tests/setup.sh installs it)");
+    }
+    have
+}
+
+/// A shell script in one network namespace holding only loopback (this one, inside
+/// lo-netns).
+pub fn netns_bash(script: &str) -> Command {
+    let mut c = dds("bash");
+    c.args(["-c", script]);
+    c
+}
+
 /// The project's root.
 pub fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -206,7 +206,9 @@ fn relay(
     let (q2, st2) = (q.clone(), stats.clone());
     let down = std::thread::spawn(move || {
         let mut r = std::io::BufReader::with_capacity(64 << 10, server_r);
-        let _ = read_frames(&mut r, &q2, limits.queue_bytes, &st2, peer);
+        if let Err(e) = read_frames(&mut r, &q2, limits.queue_bytes, &st2, peer) {
+            tracing::debug!("live view: viewer {peer}: the server's side ended: {e}");
+        }
         let (m, cv) = &*q2;
         if let Ok(mut g) = m.lock() {
             g.closed = true;
@@ -260,6 +262,7 @@ fn write_frames(
                 stats.frames.fetch_add(1, Ordering::Relaxed);
             }
             Err(e) => {
+                tracing::debug!("live view: viewer {peer}: writing failed: {e} ({:?})", e.kind());
                 if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) {
                     let n = DoorStats::add(&stats.disconnected);
                     if noisy(n) {
@@ -418,7 +421,8 @@ mod tests {
     fn frames_are_read_whole_and_only_data_and_time_are_droppable() {
         let big = vec![0x01; 70_000];
         let mid = vec![0x02; 300];
-        let mut stream = b"HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\n\r\n".to_vec();
+        let head = b"HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\n\r\n";
+        let mut stream = head.to_vec();
         let frames = [
             frame(2, &[0x01, 9, 9]),
             frame(1, br#"{"op":"advertise"}"#),
@@ -430,8 +434,8 @@ mod tests {
             stream.extend_from_slice(f);
         }
         let mut r = std::io::Cursor::new(stream);
-        let mut head = [0u8; 57];
-        r.read_exact(&mut head).unwrap();
+        let mut h = vec![0u8; head.len()];
+        r.read_exact(&mut h).unwrap();
         for f in &frames {
             assert_eq!(&read_frame(&mut r).unwrap(), f);
         }

@@ -176,9 +176,6 @@ impl LiveView {
         let server = WebSocketServer::new()
             .name(format!("v2x-emu {}", env!("CARGO_PKG_VERSION")))
             .bind("127.0.0.1", 0)
-            // The door drains each viewer's queue at once and bounds it in bytes; this
-            // bounds the server's own queue per viewer in messages.
-            .message_backlog_size(256)
             .capabilities([foxglove::websocket::Capability::Time])
             .context(&ctx);
         let handle = match tokio::runtime::Handle::try_current() {
