@@ -207,6 +207,38 @@ fn a_second_signal_aborts_with_its_own_code_and_the_folder_says_so() {
     assert!(note.contains("aborted by a second signal") && note.contains("none is this run's result"), "{note}");
     // The recording under way is never left under its final name.
     assert!(!out.join("bag/v2x_0.mcap").exists() && !out.join("bag/metadata.yaml").exists());
+    // Nor one finished after the first signal, while the other outputs were written.
+    let child = command()
+        .args(["run", "--transport", "direct", "--quiet", "--vehicles", "500", "--radius", "500"])
+        .args(["--duration", "600", "--seed", "8", "--record", "--out"])
+        .arg(&out)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let pid = child.id().to_string();
+    std::process::Command::new("kill").args(["-INT", &pid]).status().unwrap();
+    let t0 = std::time::Instant::now();
+    while !out.join("bag/v2x_0.mcap").exists() && t0.elapsed() < std::time::Duration::from_secs(60) {
+        std::thread::sleep(std::time::Duration::from_micros(200));
+    }
+    std::process::Command::new("kill").args(["-INT", &pid]).status().unwrap();
+    let o = child.wait_with_output().unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    match o.status.code() {
+        // The second signal came while the outputs were written: the recording withdrawn.
+        Some(131) => {
+            assert!(e.contains("is left as v2x_0.mcap.part"), "{e}");
+            assert!(out.join("bag/v2x_0.mcap.part").exists() && !out.join("bag/v2x_0.mcap").exists(), "{e}");
+            assert!(!out.join("bag/metadata.yaml").exists() && out.join("INCOMPLETE").exists(), "{e}");
+        }
+        // It came after they were all in place: a clean interrupt, everything finished.
+        Some(130) => {
+            assert!(out.join("bag/metadata.yaml").exists() && !out.join("INCOMPLETE").exists(), "{e}");
+            assert!(std::fs::read_to_string(out.join("summary.json")).unwrap().contains("\"partial\": true"));
+        }
+        c => panic!("exit {c:?}: {e}"),
+    }
     // A later run that finishes removes the marker.
     let o = command()
         .args(["run", "--transport", "direct", "--quiet", "--duration", "3", "--out"])

@@ -149,12 +149,20 @@ pub(crate) fn stop_on_signals(what: &'static str) -> Arc<AtomicBool> {
     let s = stop.clone();
     let _ = ctrlc::set_handler(move || {
         if s.swap(true, Ordering::SeqCst) {
+            let withdrawn = v2x_record::bag::withdraw_finished();
             let dirs = v2x_emu::lab::output::mark_aborted("aborted by a second signal");
             let marked: Vec<String> = dirs.iter().map(|d| d.join("INCOMPLETE").display().to_string()).collect();
             eprintln!(
                 "\naborted by a second signal: outputs not written{}",
                 if marked.is_empty() { String::new() } else { format!(" ({} says so)", marked.join(", ")) }
             );
+            for d in withdrawn {
+                eprintln!(
+                    "the recording in {} is left as {}: the run did not finish",
+                    d.display(),
+                    v2x_record::bag::PART_FILE
+                );
+            }
             std::process::exit(EXIT_ABORTED);
         }
         eprintln!("\ninterrupted: {what} (signal again to abort)");

@@ -48,6 +48,31 @@ pub const METADATA_FILE: &str = "metadata.yaml";
 /// order if need be (counted in the report): a bound on the buffer's memory.
 const MAX_PENDING_BYTES: usize = 256 << 20;
 
+/// The folders of the recordings this process has put under their final name. Held
+/// while a recording is put in place, and by [`withdraw_finished`], so that the two
+/// never interleave.
+static FINISHED: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
+/// The run is aborted before its other outputs are written (a second signal): every
+/// recording this process finished goes back to [`PART_FILE`], its `metadata.yaml`
+/// removed, so that no recording passes for a finished run's. Returns those folders.
+/// Call it only right before the process exits: it keeps the lock, so a recording that
+/// would be finished after it waits for the exit instead.
+pub fn withdraw_finished() -> Vec<PathBuf> {
+    let guard = FINISHED.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    let dirs = guard.clone();
+    withdraw(&dirs);
+    std::mem::forget(guard);
+    dirs
+}
+
+fn withdraw(dirs: &[PathBuf]) {
+    for d in dirs {
+        let _ = std::fs::remove_file(d.join(METADATA_FILE));
+        let _ = std::fs::rename(d.join(MCAP_FILE), d.join(PART_FILE));
+    }
+}
+
 /// Order of messages at the same instant: the clock first, then the statistics (which
 /// hold everything before the instant), deliveries, inputs and state samples.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -454,6 +479,7 @@ impl BagWriter {
             .map_err(|e| e.to_string());
         drop(w);
         let part = self.dir.join(PART_FILE);
+        let mut finished = FINISHED.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         let done = done
             .and_then(|()| std::fs::rename(&part, self.dir.join(MCAP_FILE)).map_err(|e| e.to_string()))
             .and_then(|()| std::fs::write(self.dir.join(METADATA_FILE), &meta).map_err(|e| e.to_string()));
@@ -467,6 +493,8 @@ impl BagWriter {
                 self.dir.display()
             ))(why));
         }
+        finished.push(self.dir.clone());
+        drop(finished);
         let bytes = std::fs::metadata(self.dir.join(MCAP_FILE)).map_or(0, |m| m.len());
         let mut r = format!(
             "recording in {}: {} messages on {} topics, {:.1} MB",
@@ -487,5 +515,27 @@ impl BagWriter {
     /// or a node reported a sample later than its interval promised).
     pub fn late(&self) -> u64 {
         self.late
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_finished_recording_is_registered_and_withdrawn_to_its_part_name() {
+        let d = tempfile::tempdir().unwrap();
+        let dir = d.path().join("bag");
+        let c = v2x_core::config::Config::from_toml_str("duration_s = 1.0\n[vehicles]\ncount = 2\n", "test").unwrap();
+        let sc = Arc::new(Scenario::new(&c).unwrap());
+        let mut w = BagWriter::create(&dir, sc).unwrap();
+        assert!(dir.join(PART_FILE).exists() && !dir.join(MCAP_FILE).exists());
+        w.finish(SimTime::from_secs_f64(1.0)).unwrap();
+        assert!(dir.join(MCAP_FILE).exists() && dir.join(METADATA_FILE).exists());
+        let dirs = FINISHED.lock().unwrap().clone();
+        assert!(dirs.contains(&dir), "{dirs:?}");
+        withdraw(std::slice::from_ref(&dir));
+        assert!(dir.join(PART_FILE).exists(), "the recording is kept under its part name");
+        assert!(!dir.join(MCAP_FILE).exists() && !dir.join(METADATA_FILE).exists());
     }
 }
