@@ -218,6 +218,54 @@ fn sinr_threshold_decides_under_interference_minimum_over_the_frame() {
 }
 
 #[test]
+fn the_error_curve_decides_at_the_minimum_sinr_over_the_frame() {
+    // As `sinr_case` at 6 dB, 2 000 times with the curve: A's frames reach B with an SNR
+    // of 30.8 dB and, once C overlaps them, a minimum SINR of 6 dB. B decodes each with
+    // probability P_frame(6 dB) = 0.5417 (300 bytes, QPSK ½; at the SNR it would be 1),
+    // each by its own draw, and the frames it loses are SINR losses (alone, they would
+    // have been decoded).
+    let target_db = 6.0;
+    let p = prop();
+    let pa = 20.0 - p.mean_path_loss_db(100.0, false);
+    let noise = dbm_to_mw(sc_noise());
+    let pc = mw_to_dbm(dbm_to_mw(pa) / 10f64.powf(target_db / 10.0) - noise);
+    let dc = p.range_for_loss_m(20.0 - pc, false);
+    let extra = "[phy]\ncarrier_sense = \"energy\"\nerror_model = \"curve\"";
+    let sc = scenario_with(&[(-100.0, 0.0), (0.0, 0.0), (dc, 0.0)], "always-nlos", extra);
+    let mut h = Harness::new(sc.clone());
+    let n = 2000u64;
+    let mut ours = Vec::new();
+    for k in 0..n {
+        let a = h.submit_at(t_us(1000 + 10_000 * k), 0, 0);
+        let ta = h.ch.next_event_time().unwrap();
+        h.submit_at(ta + SimDuration::from_micros(40), 2, 0);
+        ours.push(a);
+    }
+    h.run_all();
+    let decoded = ours.iter().filter(|&&a| h.decoded(1, a)).count() as f64;
+    let expect = v2x_core::phy::error_rate::Mcs::of_rate(6e6).unwrap().frame_success(10f64.powf(0.6), 300);
+    assert!((expect - 0.5417).abs() < 1e-4, "{expect}");
+    let se = (expect * (1.0 - expect) / n as f64).sqrt();
+    assert!(
+        (decoded / n as f64 - expect).abs() < 3.0 * se,
+        "decoded {decoded} of {n}: {} vs {expect} (σ {se:.4})",
+        decoded / n as f64
+    );
+    let sinr: Vec<f64> = h
+        .log
+        .iter()
+        .filter_map(|(r, d)| match d {
+            Downlink::Rx(i) if *r == 1 && i.frame.sender == 0 => Some(i.sinr_db),
+            _ => None,
+        })
+        .collect();
+    assert!(sinr.iter().all(|s| (s - target_db).abs() < 1e-6), "the reported SINR is the minimum");
+    let rx = h.ch.metrics.receptions_at(1).unwrap();
+    assert_eq!(rx.below_snr, 0, "nothing B lost would have been lost alone");
+    assert!(rx.sinr_collision as f64 >= n as f64 - decoded, "A's losses are SINR losses");
+}
+
+#[test]
 fn two_frames_starting_in_the_same_slot_collide() {
     // A and C 40 m apart (they sense each other), B between them.
     let sc = scenario(&[(-20.0, 0.0), (0.0, 0.0), (20.0, 0.0)], "always-los");
@@ -381,6 +429,37 @@ fn cbr_is_the_minus_85_dbm_figure_whatever_the_mac_rule() {
         assert!((cbr(1) - busy).abs() < 1e-12, "{cs}: B at {at_b:.1} dBm: {}", cbr(1));
         assert_eq!(cbr(2), 0.0, "{cs}: C at {at_c:.1} dBm");
         assert_eq!(h.ch.metrics.receptions.decoded, 200, "both decode every frame");
+    }
+}
+
+#[test]
+fn cbr_is_busy_on_the_summed_power_of_frames_each_below_the_threshold() {
+    // ETSI's busy criterion is the received signal strength, the summed power: A and B,
+    // each received at -86.5 dBm at C (below -85), send at the same instant 100 times;
+    // together they are -83.5 dBm, so C's channel is busy for every frame's airtime.
+    // Alone, one of them leaves C idle. A per-frame meter would give 0 in both cases.
+    let p = prop();
+    let d = p.range_for_loss_m(20.0 + 86.5, true);
+    let sc = scenario_with(&[(-d, 0.0), (d, 0.0), (0.0, 0.0)], "always-los", "");
+    let at_c = 20.0 - p.mean_path_loss_db(d, true);
+    assert!((at_c + 86.5).abs() < 1e-9, "setup: {at_c} dBm");
+    for senders in [&[0u32, 1][..], &[0][..]] {
+        let mut h = Harness::new(sc.clone());
+        for k in 0..100 {
+            for &s in senders {
+                h.submit_at(t_us(1000 + 10_000 * k), s, 0);
+            }
+        }
+        h.run_all();
+        h.ch.finish(sc.end);
+        let busy = 100.0 * sc.phy.airtime.as_secs_f64() / sc.end.as_secs_f64();
+        let cbr = h.ch.metrics.cbr_at(2).unwrap();
+        if senders.len() == 2 {
+            assert_eq!(h.ch.stats.same_slot_starts, 200, "the two frames overlap exactly");
+            assert!((cbr - busy).abs() < 1e-12, "two frames at -86.5 dBm sum to -83.5 dBm: CBR {cbr} vs {busy}");
+        } else {
+            assert_eq!(cbr, 0.0, "one frame at -86.5 dBm is idle");
+        }
     }
 }
 

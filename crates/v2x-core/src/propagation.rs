@@ -1,10 +1,11 @@
 //! Channel propagation: log-distance path loss with LOS/NLOS states and shadowing,
 //! either drawn afresh for every frame (`iid`) or evolving with the distance the two
-//! ends of a link have moved (`correlated`, see [`LinkMemory`]).
+//! ends of a link have moved (`correlated`, see [`LinkMemory`]), and fast fading
+//! (Rayleigh or Nakagami-m, [`Propagation::fade`]) drawn per frame on top.
 
-use crate::config::{LosModel, PropagationConfig, Shadowing};
+use crate::config::{Fading, LosModel, PropagationConfig, Shadowing};
 use rand::Rng;
-use rand_distr::StandardNormal;
+use rand_distr::{Distribution, Exp1, Gamma, StandardNormal};
 
 /// Parameters of one propagation state.
 #[derive(Debug, Clone, Copy)]
@@ -46,6 +47,21 @@ pub struct Propagation {
     b_per_m: f64,
     shadowing: Shadowing,
     decorrelation_m: f64,
+    fading: FadingParams,
+}
+
+/// The fast-fading model with its distributions built once.
+#[derive(Debug, Clone)]
+enum FadingParams {
+    None,
+    Rayleigh,
+    /// (d1 [m], d2 [m], and the Gamma(m, 1/m) power gains of the three distance steps).
+    Nakagami {
+        d1_m: f64,
+        d2_m: f64,
+        m: [f64; 3],
+        gain: [Gamma<f64>; 3],
+    },
 }
 
 /// What a link remembers between frames in the `correlated` mode: the LOS state and
@@ -64,6 +80,19 @@ pub struct LinkMemory {
 impl LinkMemory {
     /// A link that has carried no frame yet.
     pub const FRESH: LinkMemory = LinkMemory { odo_m: f64::NAN, z: 0.0, los: false };
+}
+
+/// The distance step of the Nakagami shape: 0 below `d1_m`, 1 below `d2_m`, else 2
+/// (ns-3's `NakagamiPropagationLossModel` steps).
+#[inline]
+fn nakagami_step(distance_m: f64, d1_m: f64, d2_m: f64) -> usize {
+    if distance_m < d1_m {
+        0
+    } else if distance_m < d2_m {
+        1
+    } else {
+        2
+    }
 }
 
 /// One realised link: its state and loss.
@@ -89,6 +118,39 @@ impl Propagation {
             b_per_m: c.tr37885_b_per_m,
             shadowing: c.shadowing,
             decorrelation_m: c.decorrelation_m,
+            fading: match c.fading {
+                Fading::None => FadingParams::None,
+                Fading::Rayleigh => FadingParams::Rayleigh,
+                Fading::Nakagami => {
+                    let m = [c.nakagami_m0, c.nakagami_m1, c.nakagami_m2];
+                    // The config allows m in [0.5, 100]: a valid shape and scale.
+                    let gain = m.map(|m| Gamma::new(m, 1.0 / m).expect("nakagami_m validated to [0.5, 100]"));
+                    FadingParams::Nakagami { d1_m: c.nakagami_d1_m, d2_m: c.nakagami_d2_m, m, gain }
+                }
+            },
+        }
+    }
+
+    /// The Nakagami shape m at `distance_m` (1 for Rayleigh, None without fading).
+    pub fn fading_m(&self, distance_m: f64) -> Option<f64> {
+        match &self.fading {
+            FadingParams::None => None,
+            FadingParams::Rayleigh => Some(1.0),
+            FadingParams::Nakagami { d1_m, d2_m, m, .. } => Some(m[nakagami_step(distance_m, *d1_m, *d2_m)]),
+        }
+    }
+
+    /// The fast-fading power gain of one frame on one link (mean 1): 1 without a draw
+    /// when fading is off, so the paper's runs use their streams as before; otherwise
+    /// drawn after the LOS and shadowing draws from the link's own stream.
+    #[inline]
+    pub fn fade<R: Rng>(&self, distance_m: f64, rng: &mut R) -> f64 {
+        match &self.fading {
+            FadingParams::None => 1.0,
+            FadingParams::Rayleigh => Exp1.sample(rng),
+            FadingParams::Nakagami { d1_m, d2_m, gain, .. } => {
+                gain[nakagami_step(distance_m, *d1_m, *d2_m)].sample(rng)
+            }
         }
     }
 

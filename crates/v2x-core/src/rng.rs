@@ -17,6 +17,8 @@ pub enum Stream {
     Mac = 2,
     /// LOS state and shadowing of one (transmission, receiver) link.
     Link = 3,
+    /// The error curve's decode draw of one (transmission, receiver) reception.
+    Decode = 4,
 }
 
 /// One round of the SplitMix64 finaliser: a bijective 64-bit mixer.
@@ -96,6 +98,12 @@ pub fn link_rng(seed_key: u64, tx: u32, tx_seq: u64, rx: u32) -> LinkRng {
 /// The key that [`link_rng`] starts from.
 pub fn link_key(seed: u64) -> u64 {
     derive(seed, Stream::Link, &[])
+}
+
+/// The key that the error curve's decode draws start from (as [`link_key`], with
+/// [`Stream::Decode`]: a reception's draw is apart from its link's).
+pub fn decode_key(seed: u64) -> u64 {
+    derive(seed, Stream::Decode, &[])
 }
 
 /// A hasher for small integer keys (node ids): one [`mix64`] round instead of SipHash.

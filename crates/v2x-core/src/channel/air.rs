@@ -1,9 +1,10 @@
 //! The air: frames put on air with every link's distance, LOS state and received power
-//! (evaluated in the calling thread or on a [`LinkPool`]), the summed powers kept with
+//! (path loss, shadowing and fast fading; evaluated in the calling thread or on a [`LinkPool`]), the summed powers kept with
 //! bounded drift, and each reception decided at the frame's end: half duplex, lock,
 //! capture, SNR and the minimum SINR over the frame.
 
 use super::*;
+use rand::Rng;
 
 /// With a link pool set ([`set_link_pool`]), frames of scenarios with at least this
 /// many nodes have their links evaluated in one piece per worker of the pool; smaller
@@ -84,9 +85,10 @@ impl ChannelEngine {
                 for (k, ((m, l), &d)) in mw.iter_mut().zip(los.iter_mut()).zip(dist).enumerate() {
                     let j = j0 + k;
                     let same = same_street && grid.same_street((xi, yi), (xs[j], ys[j]));
-                    let (los, gain) = prop.draw_gain(d, same, &mut LinkRng::new(fk, j as u32));
+                    let mut rng = LinkRng::new(fk, j as u32);
+                    let (los, gain) = prop.draw_gain(d, same, &mut rng);
                     *l = los;
-                    *m = tx_mw * gain;
+                    *m = tx_mw * gain * prop.fade(d, &mut rng);
                 }
             };
             match self.parallel.as_ref().filter(|(pool, m)| n >= *m && pool.workers() > 1) {
@@ -118,7 +120,7 @@ impl ChannelEngine {
                 let mem = &mut self.link_mem[pair_index(iu, j)];
                 let (los, gain) = prop.draw_gain_correlated(mem, odo_i + self.odo[j].at(t), d, same, &mut rng);
                 links.los[j] = los;
-                links.mw[j] = tx_mw * gain;
+                links.mw[j] = tx_mw * gain * prop.fade(d, &mut rng);
             }
         }
         links.mw[iu] = 0.0;
@@ -154,7 +156,7 @@ impl ChannelEngine {
         let end = t + airtime.max(crate::time::SimDuration(1));
         self.metrics.on_tx_start(i, &p.req.frame, p.req.cw, t);
         self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
-        self.air.push(OnAir { id, tx: i, req: p.req, start: t, links });
+        self.air.push(OnAir { id, tx: i, tx_seq, req: p.req, start: t, links });
         self.radios[i as usize].transmitting = Some(id);
         self.on_air[i as usize] = true;
         self.ends.push(Reverse((end, id)));
@@ -293,9 +295,13 @@ impl ChannelEngine {
         self.out.push((f.tx, Downlink::TxEnded { req_id: f.req.req_id, t }));
         let th = self.sc.phy.sinr_threshold_lin;
         let noise = self.sc.phy.noise_mw;
+        let curve = self.sc.phy.curve;
         // A frame weaker than this could not be decoded even alone: whatever else
-        // happened at the receiver, its loss is "below SNR".
-        let alone_mw = (th * noise).max(crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm));
+        // happened at the receiver, its loss is "below SNR". (With the error curve, a
+        // locked frame's loss is "below SNR" when its draw would have failed alone.)
+        let min_rx = crate::phy::dbm_to_mw(self.sc.phy.min_rx_dbm);
+        let alone_mw = if curve.is_some() { min_rx } else { (th * noise).max(min_rx) };
+        let decode_fk = frame_key(self.decode_key, f.tx, f.tx_seq);
         let grant = f.req.sps;
         let vehicles = self.sc.vehicles as usize;
         let Links { mw, distance_m, los, outcome, sinr, sci } = &mut f.links;
@@ -347,7 +353,23 @@ impl ChannelEngine {
                     Some(l) if l.frame == id => {
                         *lock = None;
                         sinr_lin = l.mw / (noise + l.max_interference_mw);
-                        o = if sinr_lin >= th { RxOutcome::Decoded } else { RxOutcome::SinrCollision };
+                        o = match curve {
+                            None if sinr_lin >= th => RxOutcome::Decoded,
+                            None => RxOutcome::SinrCollision,
+                            Some(mcs) => {
+                                // One uniform draw decides at the minimum SINR and says
+                                // whether the frame would have been lost alone (at its SNR).
+                                let u: f64 = LinkRng::new(decode_fk, j as u32).random();
+                                let bytes = f.req.frame.air_bytes;
+                                if u < mcs.frame_success(sinr_lin, bytes) {
+                                    RxOutcome::Decoded
+                                } else if u >= mcs.frame_success(l.mw / noise, bytes) {
+                                    RxOutcome::BelowSnr
+                                } else {
+                                    RxOutcome::SinrCollision
+                                }
+                            }
+                        };
                     }
                     _ => o = RxOutcome::HalfDuplex,
                 }

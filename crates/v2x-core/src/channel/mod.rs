@@ -35,7 +35,7 @@ use crate::phy::mw_to_dbm;
 use crate::propagation::LinkMemory;
 use crate::protocol::{Downlink, ExternalInput, FrameKind, NodeId, RxInfo, SensedTx, SpsGrant, TxRequest, Uplink};
 use crate::queue::IndexedHeap;
-use crate::rng::{frame_key, link_key, LinkRng};
+use crate::rng::{decode_key, frame_key, link_key, LinkRng};
 use crate::scenario::Scenario;
 use crate::stream::{StatsSample, StreamEvent, Tap};
 use crate::time::{SimDuration, SimTime};
@@ -152,6 +152,8 @@ struct Links {
 struct OnAir {
     id: u64,
     tx: NodeId,
+    /// The transmitter's transmission number (the key of its links' and decode draws).
+    tx_seq: u64,
     req: TxRequest,
     start: SimTime,
     links: Links,
@@ -185,6 +187,7 @@ pub struct ChannelEngine {
     ends: BinaryHeap<Reverse<(SimTime, u64)>>,
     next_frame_id: u64,
     link_key: u64,
+    decode_key: u64,
     now: SimTime,
     positions: Vec<(f64, f64)>,
     /// The same positions as two arrays, for the link loop [m].
@@ -252,6 +255,7 @@ impl ChannelEngine {
             .collect();
         ChannelEngine {
             link_key: link_key(sc.seed),
+            decode_key: decode_key(sc.seed),
             metrics: Metrics::new(&sc),
             radios,
             air: Vec::new(),

@@ -27,9 +27,9 @@ pub use error::{toml_error, ConfigError};
 pub use mac::{MacConfig, MacKind, SpsConfig};
 pub use mechanisms::Mechanisms;
 pub use metrics::MetricsConfig;
-pub use phy::{CarrierSense, PhyConfig};
+pub use phy::{CarrierSense, ErrorModel, PhyConfig};
 pub use power::PowerGameConfig;
-pub use propagation::{LosModel, PropagationConfig, Shadowing};
+pub use propagation::{Fading, LosModel, PropagationConfig, Shadowing};
 pub use rate::{
     DccAdaptiveConfig, DccConfig, DccReactiveConfig, GameClock, RateChange, RateGameConfig, RatePolicyName,
 };
@@ -257,6 +257,13 @@ impl Config {
                     "a mechanism of the paper's CSMA MAC (contention window, implicit ACKs, RSU relays and their power); with mac.kind = \"cv2x-sps\" set it to false",
                 ));
             }
+        }
+        if self.phy.error_model == ErrorModel::Curve {
+            return Err(range_err(
+                "phy.error_model",
+                "\"curve\"",
+                "the curve is 802.11p's coded OFDM; LTE-V2X (mac.kind = \"cv2x-sps\") decides by its own SINR threshold (mac.sps): use \"threshold\"",
+            ));
         }
         if !self.vehicles.external.is_empty() {
             return Err(range_err(

@@ -38,6 +38,11 @@ pub struct PhyConfig {
     pub capture_window_us: f64,
     /// How much stronger the later frame must be to capture the receiver [dB].
     pub capture_margin_db: f64,
+    /// How a locked frame is decided at its end: `threshold` (decoded iff its minimum
+    /// SINR ≥ `sinr_threshold_db`, the paper) or `curve` (decoded with the probability
+    /// NIST's coded-OFDM model gives at its minimum SINR for the 802.11p MCS of
+    /// `data_rate_bps`).
+    pub error_model: ErrorModel,
 }
 
 impl Default for PhyConfig {
@@ -57,6 +62,7 @@ impl Default for PhyConfig {
             capture: false,
             capture_window_us: 32.0,
             capture_margin_db: 5.0,
+            error_model: ErrorModel::Threshold,
         }
     }
 }
@@ -76,6 +82,13 @@ impl PhyConfig {
         within("phy.cca_threshold_dbm", p.cca_threshold_dbm, -150.0, 0.0)?;
         within("phy.capture_window_us", p.capture_window_us, 0.0, 10_000.0)?;
         within("phy.capture_margin_db", p.capture_margin_db, 0.0, 60.0)?;
+        if p.error_model == ErrorModel::Curve && crate::phy::error_rate::Mcs::of_rate(p.data_rate_bps).is_none() {
+            return Err(ConfigError::Range {
+                key: "phy.data_rate_bps".into(),
+                value: p.data_rate_bps.to_string(),
+                allowed: "error_model = \"curve\" needs an 802.11p rate at 10 MHz: 3e6, 4.5e6, 6e6, 9e6, 12e6, 18e6, 24e6 or 27e6".into(),
+            });
+        }
 
         Ok(())
     }
@@ -92,4 +105,16 @@ pub enum CarrierSense {
     /// Busy only while the summed received power is at or above `phy.cca_threshold_dbm`
     /// (the first version's rule; a hidden-terminal stress case).
     Energy,
+}
+
+/// How a receiver decides a frame it is locked on, at the frame's end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ErrorModel {
+    /// Decoded iff the frame's minimum SINR ≥ `phy.sinr_threshold_db` (the paper).
+    Threshold,
+    /// Decoded with the probability of NIST's coded-OFDM model (ns-3's
+    /// `NistErrorRateModel`) at the frame's minimum SINR, for the 802.11p MCS of
+    /// `phy.data_rate_bps`: one uniform draw per (frame, receiver).
+    Curve,
 }

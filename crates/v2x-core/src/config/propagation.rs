@@ -1,5 +1,5 @@
 //! `[propagation]`: log-distance path loss with LOS/NLOS states and shadowing, i.i.d.
-//! per frame or correlated over the distance moved.
+//! per frame or correlated over the distance moved, and optional fast fading.
 
 use super::error::{within, ConfigError};
 use serde::{Deserialize, Serialize};
@@ -30,6 +30,20 @@ pub struct PropagationConfig {
     pub shadowing: Shadowing,
     /// Decorrelation distance of the `correlated` mode (TR 37.885 urban: 10 m) [m].
     pub decorrelation_m: f64,
+    /// Fast fading on top of path loss and shadowing, drawn per frame and link:
+    /// `none` (the paper), `rayleigh` or `nakagami`.
+    pub fading: Fading,
+    /// Nakagami: below this distance the shape is `nakagami_m0` [m] (ns-3 and Veins: 80).
+    pub nakagami_d1_m: f64,
+    /// Nakagami: from `nakagami_d1_m` to this distance the shape is `nakagami_m1`, beyond
+    /// it `nakagami_m2` [m] (ns-3: 200).
+    pub nakagami_d2_m: f64,
+    /// Nakagami shape m below `nakagami_d1_m` (ns-3 and Veins: 1.5).
+    pub nakagami_m0: f64,
+    /// Nakagami shape m from `nakagami_d1_m` to `nakagami_d2_m` (ns-3 and Veins: 0.75).
+    pub nakagami_m1: f64,
+    /// Nakagami shape m from `nakagami_d2_m` on (ns-3 and Veins: 0.75).
+    pub nakagami_m2: f64,
 }
 
 impl Default for PropagationConfig {
@@ -46,6 +60,12 @@ impl Default for PropagationConfig {
             tr37885_b_per_m: 0.0114,
             shadowing: Shadowing::Iid,
             decorrelation_m: 10.0,
+            fading: Fading::None,
+            nakagami_d1_m: 80.0,
+            nakagami_d2_m: 200.0,
+            nakagami_m0: 1.5,
+            nakagami_m1: 0.75,
+            nakagami_m2: 0.75,
         }
     }
 }
@@ -62,6 +82,12 @@ impl PropagationConfig {
         within("propagation.tr37885_a", g.tr37885_a, 0.0, 10.0)?;
         within("propagation.tr37885_b_per_m", g.tr37885_b_per_m, 0.0, 1.0)?;
         within("propagation.decorrelation_m", g.decorrelation_m, 0.01, 100_000.0)?;
+        within("propagation.nakagami_d1_m", g.nakagami_d1_m, 0.0, 100_000.0)?;
+        within("propagation.nakagami_d2_m", g.nakagami_d2_m, g.nakagami_d1_m, 100_000.0)?;
+        // m ≥ 1/2 is the Nakagami family's own bound (m = 1/2: one-sided Gaussian).
+        within("propagation.nakagami_m0", g.nakagami_m0, 0.5, 100.0)?;
+        within("propagation.nakagami_m1", g.nakagami_m1, 0.5, 100.0)?;
+        within("propagation.nakagami_m2", g.nakagami_m2, 0.5, 100.0)?;
 
         Ok(())
     }
@@ -91,4 +117,22 @@ pub enum Shadowing {
     /// two ends have moved (correlation exp(−Δd/d_corr)), and the LOS state is redrawn
     /// with probability 1 − exp(−Δd/d_corr).
     Correlated,
+}
+
+/// Fast fading: a power gain G with E[G] = 1 that multiplies the received power of one
+/// frame on one link, drawn afresh for every frame (at 5.9 GHz and 5 to 25 m/s the
+/// coherence time is 1 to 5 ms, far below the 50 ms between a beacon and its
+/// retransmission, so frames fade independently, also in the `correlated` mode).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Fading {
+    /// No fast fading (the paper).
+    None,
+    /// Rayleigh: G exponential with mean 1 (Nakagami with m = 1).
+    Rayleigh,
+    /// Nakagami-m: G Gamma-distributed with shape m and mean 1, m by distance in three
+    /// steps (`nakagami_m0` below `nakagami_d1_m`, `nakagami_m1` below `nakagami_d2_m`,
+    /// `nakagami_m2` beyond), as ns-3's `NakagamiPropagationLossModel` and Veins'
+    /// `NakagamiFading` use it, with their defaults (80 m, 200 m; 1.5, 0.75, 0.75).
+    Nakagami,
 }

@@ -1,7 +1,11 @@
-//! Physical layer: airtime, noise floor, power units and the decoding thresholds.
+//! Physical layer: airtime, noise floor, power units, the decoding thresholds and the
+//! error models ([`error_rate`]).
 
-use crate::config::{CarrierSense, PhyConfig};
+pub mod error_rate;
+
+use crate::config::{CarrierSense, ErrorModel, PhyConfig};
 use crate::time::SimDuration;
+use error_rate::Mcs;
 
 /// Convert a power from dBm to mW.
 #[inline]
@@ -48,6 +52,8 @@ pub struct Phy {
     pub data_rate_bps: f64,
     /// PHY overhead [µs].
     pub overhead_us: f64,
+    /// The `curve` error model's MCS (None: the `threshold` model).
+    pub curve: Option<Mcs>,
 }
 
 impl Phy {
@@ -72,6 +78,11 @@ impl Phy {
             capture_margin_lin: 10f64.powf(c.capture_margin_db / 10.0),
             data_rate_bps: c.data_rate_bps,
             overhead_us: c.phy_overhead_us,
+            // The config checks that a curve has an 802.11p rate.
+            curve: match c.error_model {
+                ErrorModel::Threshold => None,
+                ErrorModel::Curve => Mcs::of_rate(c.data_rate_bps),
+            },
         }
     }
 
