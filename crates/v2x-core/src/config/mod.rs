@@ -316,6 +316,26 @@ mod tests {
     }
 
     #[test]
+    fn the_radio_options_name_their_key_and_range() {
+        let err = |text: &str| Config::from_toml_str(text, "t").and_then(|c| c.validate()).unwrap_err().to_string();
+        let e = err("[phy]\nerror_model = \"curve\"\ndata_rate_bps = 5e6\n");
+        assert!(e.contains("phy.data_rate_bps") && e.contains("4.5e6") && e.contains("27e6"), "{e}");
+        let e = err("[phy]\nerror_model = \"curve\"\n[mac]\nkind = \"cv2x-sps\"\n[mechanisms]\nadaptive_cw = false\nretransmissions = false\nrsu_relaying = false\npower_game = false\n");
+        assert!(e.contains("phy.error_model") && e.contains("threshold"), "{e}");
+        let e = err("[propagation]\nfading = \"nakagami\"\nnakagami_m1 = 0.3\n");
+        assert!(e.contains("propagation.nakagami_m1") && e.contains("[0.5, 100]"), "{e}");
+        let e = err("[propagation]\nnakagami_d1_m = 300.0\nnakagami_d2_m = 200.0\n");
+        assert!(e.contains("propagation.nakagami_d2_m") && e.contains("300"), "{e}");
+        let e = err("[propagation]\nfading = \"rician\"\n");
+        assert!(e.contains("propagation.fading") && e.contains("nakagami"), "{e}");
+        for rate in [3e6, 4.5e6, 6e6, 9e6, 12e6, 18e6, 24e6, 27e6] {
+            let c = Config::from_toml_str(&format!("[phy]\nerror_model = \"curve\"\ndata_rate_bps = {rate:e}\n"), "t")
+                .unwrap();
+            c.validate().unwrap();
+        }
+    }
+
+    #[test]
     fn pose_types_are_read_in_both_spellings_and_written_short() {
         for (ty, want) in [
             ("nav_msgs/Odometry", PoseType::Odometry),

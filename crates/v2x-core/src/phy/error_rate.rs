@@ -135,7 +135,14 @@ pub fn coded_ber(rate: CodeRate, p: f64) -> f64 {
         CodeRate::TwoThirds => (&SPECTRUM_TWO_THIRDS, 6, 1, 2.0),
         CodeRate::ThreeQuarters => (&SPECTRUM_THREE_QUARTERS, 5, 1, 3.0),
     };
-    let sum: f64 = spectrum.iter().zip(0..).map(|(c, k)| c * d.powi(free + step * k)).sum();
+    // D^d term by term: one multiplication per distance.
+    let ratio = d.powi(step);
+    let mut x = d.powi(free);
+    let mut sum = 0.0;
+    for c in spectrum {
+        sum += c * x;
+        x *= ratio;
+    }
     (sum / (2.0 * b)).min(1.0)
 }
 
