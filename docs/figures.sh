@@ -2,7 +2,8 @@
 # Regenerate the figures and tidy tables of the docs from the shipped sweeps:
 #
 #   docs/figures.sh SWEEP...    SWEEP: paper, systems-dense, decisions, realistic-80211p-80,
-#                               hidden-terminal-stress-80, paper-eval-80, layout; or all
+#                               etsi-highway-80, hidden-terminal-stress-80, paper-eval-80,
+#                               layout; or all
 #
 # A sweep runs `v2x-emu sweep --config config/sweeps/SWEEP.toml --out sweep-out/SWEEP`
 # (resumable: finished points are reused), then its tidy CSVs go to
@@ -14,7 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=./target/release/v2x-emu
 [[ -x $bin ]] || cargo build --release
-sweeps=(paper systems-dense decisions realistic-80211p-80 hidden-terminal-stress-80 paper-eval-80)
+sweeps=(paper systems-dense decisions realistic-80211p-80 etsi-highway-80 hidden-terminal-stress-80 paper-eval-80)
 (( $# )) || { sed -n '2,12p' "$0"; exit 2; }
 [[ $1 == all ]] && set -- layout "${sweeps[@]}"
 for s in "$@"; do

@@ -267,7 +267,9 @@ fn run(text: &str) -> Summary {
 
 #[test]
 fn drop_causes_add_up_to_the_lost_pairs() {
-    for preset in ["paper-250m", "hidden-terminal-stress", "realistic-80211p", "baseline", "paper-1000m"] {
+    for preset in
+        ["paper-250m", "hidden-terminal-stress", "realistic-80211p", "etsi-highway", "baseline", "paper-1000m"]
+    {
         // The default channel loses very little at 30 vehicles: a few seeds, so that the
         // causes are checked on runs that lost something.
         let mut lost_any = false;

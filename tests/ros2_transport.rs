@@ -60,7 +60,7 @@ fn ros2_equals_direct_with_hidden_terminals_and_the_baseline() {
 #[test]
 fn ros2_equals_direct_for_the_realistic_radio_and_the_stress_preset() {
     // Correlated channel memory (odometers from the kinematics each node reports),
-    // frame capture and the 10 MHz radio; then energy-only carrier sense with fixed RSU CW.
+    // frame capture, Nakagami fading, the error curve and the 10 MHz radio; then energy-only carrier sense with fixed RSU CW.
     assert_identical(&["--preset", "realistic-80211p", "--vehicles", "12", "--duration", "6", "--seed", "3"], 18);
     assert_identical(&["--preset", "hidden-terminal-stress", "--vehicles", "12", "--duration", "5", "--seed", "8"], 18);
 }

@@ -54,6 +54,8 @@ fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
         "rsu_power_vs_vehicles",
         "delay_p85_vs_vehicles",
         "blr_causes_250m",
+        "awareness_vs_vehicles_250m",
+        "peak_aoi_vs_distance_250m",
     ] {
         for ext in ["png", "svg"] {
             let p = out.join("figures").join(format!("{fig}.{ext}"));
@@ -115,6 +117,42 @@ fn small_sweep_end_to_end_resumes_and_reruns_a_point_alone() {
     let row = runs.lines().find(|l| l.starts_with("250.0,20,adaptive,1,")).unwrap();
     assert!(row.contains(&format!(",{},", s["seed"])), "{row}");
     assert!(row.contains(&format!(",{},", s["blr"])), "{row} vs {}", s["blr"]);
+}
+
+#[test]
+fn the_rate_matched_baseline_runs_at_its_adaptive_points_mean_rate() {
+    let d = tempfile::tempdir().unwrap();
+    let file = d.path().join("matched.toml");
+    let text = "seed = 4\nseeds = 2\nduration_s = 4.0\nradii_m = [250.0]\nvehicles = [60]\n\
+                variants = [\"adaptive\", \"baseline\", \"baseline-rate-matched\"]\n";
+    std::fs::write(&file, text).unwrap();
+    let out = d.path().join("out");
+    let first = sweep(&file, &out);
+    assert!(first.contains("6 runs (6 computed, 0 reused"), "{first}");
+    let point = |variant: &str, k: u32| -> serde_json::Value {
+        let p = out.join("points").join(format!("r250_v60_{variant}_s{k}.json"));
+        serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap()
+    };
+    for k in 0..2 {
+        let (a, m, b) = (point("adaptive", k), point("baseline-rate-matched", k), point("baseline", k));
+        let rate = a["summary"]["mean_beacon_rate_hz"].as_f64().unwrap();
+        assert!(rate < 9.0, "the game lowered the rate at 60 vehicles: {rate}");
+        assert_eq!(m["point"]["rate_hz"].as_f64(), Some(rate), "seed {k}");
+        assert_eq!(m["config"]["rate_game"]["initial_rate_hz"].as_f64(), Some(rate));
+        assert_eq!(m["config"]["seed"], a["config"]["seed"], "the same trajectories");
+        assert_eq!(m["config"]["mechanisms"], b["config"]["mechanisms"], "the baseline's mechanisms");
+        // It sends at that rate (within the beacons of the first interval).
+        let sent = m["summary"]["mean_beacon_rate_hz"].as_f64().unwrap();
+        assert!((sent - rate).abs() < 0.05 * rate + 0.3, "seed {k}: {sent} Hz sent at {rate} Hz");
+    }
+    // Reused on a second run, rate and all.
+    let again = sweep(&file, &out);
+    assert!(again.contains("6 runs (0 computed, 6 reused"), "{again}");
+    // Without the adaptive variant there is no rate to match.
+    std::fs::write(&file, text.replace("\"adaptive\", ", "")).unwrap();
+    let o = command().args(["sweep", "--quiet", "--config"]).arg(&file).arg("--out").arg(&out).output().unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && e.contains("variants") && e.contains("add \"adaptive\""), "{e}");
 }
 
 #[test]

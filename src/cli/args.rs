@@ -29,7 +29,7 @@ pub(crate) struct ScenarioArgs {
     #[arg(long)]
     pub(crate) config: Option<PathBuf>,
     /// A shipped preset instead of a file: paper-250m, paper-500m, paper-1000m,
-    /// paper-eval-250m/500m/1000m, realistic-80211p, hidden-terminal-stress, baseline,
+    /// paper-eval-250m/500m/1000m, realistic-80211p, etsi-highway, hidden-terminal-stress, baseline,
     /// first-version (`v2x-emu config --list` describes them).
     #[arg(long, conflicts_with = "config")]
     pub(crate) preset: Option<String>,

@@ -2,8 +2,8 @@
 
 use serde::Serialize;
 use std::path::Path;
-use v2x_core::config::{CarrierSense, GameClock, RateChange, RatePolicyName, RsuCwMode, Shadowing};
-use v2x_core::metrics::{DelayStats, DropCauses, FrameCounts, PairCounts, ReceptionCounts};
+use v2x_core::config::{CarrierSense, ErrorModel, Fading, GameClock, RateChange, RatePolicyName, RsuCwMode, Shadowing};
+use v2x_core::metrics::{AoiRow, DelayStats, DropCauses, FrameCounts, PairCounts, ReceptionCounts};
 use v2x_core::protocol::Refusal;
 use v2x_core::run::RunResult;
 use v2x_core::time::SimDuration;
@@ -32,6 +32,10 @@ pub struct ModelChoices {
     pub capture: bool,
     /// Channel memory.
     pub shadowing: Shadowing,
+    /// Fast fading.
+    pub fading: Fading,
+    /// How a locked frame is decided.
+    pub error_model: ErrorModel,
     /// RSU relay contention window.
     pub rsu_cw_mode: RsuCwMode,
     /// RSUs relay retransmissions of beacons already relayed.
@@ -55,6 +59,17 @@ pub struct Awareness {
     pub prr_within_budget: Option<f64>,
     /// The counts.
     pub pairs: PairCounts,
+    /// Vehicle neighbour-time within the range: ordered vehicle pairs within it at each
+    /// state instant of the evaluated span, times the state interval [s].
+    pub neighbour_s: f64,
+    /// Beacons delivered within the range per neighbour per second: `pairs.delivered`
+    /// over `neighbour_s` (None without neighbour time) [Hz].
+    pub delivered_per_neighbour_hz: Option<f64>,
+    /// Gaps between fresh receptions per (receiver, sender), the later one within the
+    /// range (packet inter-reception time) [s].
+    pub inter_packet_gap_s: DelayStats,
+    /// The fraction of those gaps over 1 s (None without any gap).
+    pub gaps_over_1s: Option<f64>,
 }
 
 /// A node lost during a run (its process stopped).
@@ -147,6 +162,9 @@ pub struct Summary {
     pub inter_packet_gap_s: DelayStats,
     /// Peak age of information per (receiver, sender) [s].
     pub peak_aoi_s: DelayStats,
+    /// The peak age of information by the distance of the update (bins of
+    /// `metrics.aoi_bin_m`).
+    pub peak_aoi_by_distance: Vec<AoiRow>,
     /// Frames that went on air in the same slot as another frame [frames].
     pub same_slot_starts: u64,
     /// LTE-V2X: pairs of transmissions sharing a subframe and a subchannel [pairs].
@@ -170,6 +188,7 @@ impl Summary {
         let c = sc.config();
         let (cbr_p95, cbr_max) = m.cbr_window_stats().unzip();
         let aw = m.awareness_pairs();
+        let neighbour_s = m.neighbour_seconds();
         Summary {
             version: env!("CARGO_PKG_VERSION"),
             vehicles: sc.vehicles,
@@ -192,6 +211,8 @@ impl Summary {
                 carrier_sense: c.phy.carrier_sense,
                 capture: c.phy.capture,
                 shadowing: c.propagation.shadowing,
+                fading: c.propagation.fading,
+                error_model: c.phy.error_model,
                 rsu_cw_mode: c.rsus.cw_mode,
                 reack_duplicates: c.relay.reack_duplicates,
                 game_clock: c.rate_game.clock,
@@ -204,6 +225,10 @@ impl Summary {
                 blr: aw.blr(),
                 prr_within_budget: aw.prr_within_budget(),
                 pairs: aw,
+                neighbour_s,
+                delivered_per_neighbour_hz: m.delivered_per_neighbour_hz(neighbour_s),
+                inter_packet_gap_s: m.awareness_ipg_stats(),
+                gaps_over_1s: m.awareness_gaps_over(SimDuration::from_secs_f64(1.0)),
             },
             latency_budget_s: sc.latency_budget.as_secs_f64(),
             prr_within_budget: m.pairs().prr_within_budget(),
@@ -222,6 +247,7 @@ impl Summary {
             mean_cw: m.mean_cw(),
             inter_packet_gap_s: m.ipg_stats(),
             peak_aoi_s: m.peak_aoi_stats(),
+            peak_aoi_by_distance: m.aoi_distance_rows(),
             same_slot_starts: r.stats.same_slot_starts,
             resource_overlaps: r.stats.resource_overlaps,
             rejected_uplinks: r.stats.rejected_uplinks,
@@ -264,6 +290,15 @@ impl Summary {
             pct(self.awareness.blr),
             self.awareness.range_m.map_or("the area".to_string(), |r| format!("{r} m"))
         );
+        if let Some(rate) = self.awareness.delivered_per_neighbour_hz {
+            let a = &self.awareness;
+            s += &format!(
+                "  awareness: {rate:.2} beacons per neighbour per second within {}; inter-reception p99 {:.0} ms, {:.3} % of gaps over 1 s\n",
+                a.range_m.map_or("the area".to_string(), |r| format!("{r} m")),
+                a.inter_packet_gap_s.p99 * 1e3,
+                a.gaps_over_1s.unwrap_or(0.0) * 100.0
+            );
+        }
         let c = &self.drop_causes;
         if self.pairs.lost > 0 {
             let share = |x: u64| x as f64 * 100.0 / self.pairs.lost as f64;

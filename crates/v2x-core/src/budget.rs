@@ -116,7 +116,11 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
         (format!("frames on air ({n} × {n} links)"), 18 * n * n.min(1 + frames_on_air_bound(sc))),
         (
             "delay histograms".into(),
-            8 * (crate::metrics::Histogram::MAX_BINS.min(per(deadline * 1e6) + 1) + 2 * 600_001),
+            // The delay, the two inter-packet-gap and the peak-AoI histograms, and the
+            // peak AoI by distance (at most AOI_BINS of 5 001 bins).
+            8 * (crate::metrics::Histogram::MAX_BINS.min(per(deadline * 1e6) + 1)
+                + 3 * 600_001
+                + crate::metrics::AOI_BINS as u64 * 5_001),
         ),
         (
             format!("CBR windows ({n} nodes × {secs} s)"),

@@ -133,6 +133,8 @@ pub struct Scenario {
     pub cbr_mw: f64,
     /// PRR bin [m].
     pub prr_bin_m: f64,
+    /// Distance bin of the peak age of information by distance [m].
+    pub aoi_bin_m: f64,
     /// Beacon size on air [bytes].
     pub beacon_bytes: u32,
     /// The paper's beacon-rate game: its strategies and weights.
@@ -240,6 +242,7 @@ impl Scenario {
             cbr_window: ms(c.metrics.cbr_window_ms),
             cbr_mw: crate::phy::dbm_to_mw(c.metrics.cbr_threshold_dbm),
             prr_bin_m: c.metrics.prr_bin_m,
+            aoi_bin_m: c.metrics.aoi_bin_m,
             beacon_bytes: c.phy.beacon_bytes,
             rate_game: PaperRateGame::new(&c.rate_game),
             max_rate_hz: c.rate_game.rates_hz.iter().copied().fold(c.rate_game.initial_rate_hz, f64::max),

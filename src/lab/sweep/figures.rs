@@ -27,14 +27,21 @@ fn ymax(series: &[Series], floor: f64) -> f64 {
     series.iter().flat_map(|s| s.points.iter().map(|p| p.1 + p.2)).fold(floor, f64::max) * 1.1
 }
 
+/// The age-of-information bin of a point group [m].
+fn aoi_bin_m(rs: &[&PointResult]) -> f64 {
+    rs.first().map_or(50.0, |x| x.config.metrics.aoi_bin_m)
+}
+
 /// Draw every figure of a sweep into `dir` (PNG and SVG each); returns their names.
 pub fn figures(results: &[PointResult], sw: &SweepConfig, dir: &Path) -> anyhow::Result<Vec<String>> {
     std::fs::create_dir_all(dir)?;
     let mut f = Figures::new(results, sw, dir);
     f.blr_vs_vehicles()?;
+    f.awareness_vs_vehicles()?;
     f.delay_cdf()?;
     f.blr_vs_radius()?;
     f.prr_vs_distance()?;
+    f.aoi_vs_distance()?;
     f.causes()?;
     f.per_vehicle()?;
     f.systems()?;
@@ -138,6 +145,88 @@ impl<'a> Figures<'a> {
                     y_range: (0.0, ymax(&series, 1.0)),
                     series,
                     hlines: vec![(1.0, "1 %".into())],
+                    vlines: vec![],
+                    legend_upper_left: true,
+                },
+                &self.dir.join(&name),
+            )?;
+            self.names.push(name);
+        }
+        Ok(())
+    }
+
+    /// What each vehicle learns of each neighbour: beacons delivered within the
+    /// awareness range per neighbour per second vs vehicles, per radius, all variants.
+    /// Beside the BLR, it does not reward a system for sending less.
+    fn awareness_vs_vehicles(&mut self) -> anyhow::Result<()> {
+        for &r in &self.radii {
+            let path = "/awareness/delivered_per_neighbour_hz";
+            let series = self.per_variant(&|variant| {
+                self.vehicles
+                    .iter()
+                    .filter_map(|&v| self.metric(r, v, variant, path).map(|(m, h)| (f64::from(v), m, h)))
+                    .collect()
+            });
+            let name = format!("awareness_vs_vehicles_{r}m");
+            let chart = self.vehicles_chart(
+                format!("Beacons delivered per neighbour per second in the awareness range, radius {r} m"),
+                "delivered [1/s per neighbour]",
+                (0.0, ymax(&series, 1.0)),
+                series,
+            );
+            render(&chart, &self.dir.join(&name))?;
+            self.names.push(name);
+        }
+        Ok(())
+    }
+
+    /// The 99th percentile of the peak age of information vs the distance of the
+    /// update, at the largest vehicle count, per radius, all variants (mean over seeds).
+    fn aoi_vs_distance(&mut self) -> anyhow::Result<()> {
+        let v = self.vehicles.last().copied().unwrap_or(80);
+        for &r in &self.radii {
+            let series: Vec<Series> = self
+                .sw
+                .variants
+                .iter()
+                .enumerate()
+                .filter_map(|(i, variant)| {
+                    let rs = self.groups.get(&(r.to_bits(), v, variant.clone()))?;
+                    let mut bins: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+                    for x in rs {
+                        let rows = x.summary.pointer("/peak_aoi_by_distance").and_then(serde_json::Value::as_array);
+                        for row in rows.into_iter().flatten() {
+                            let at = |p: &str| row.pointer(p).and_then(serde_json::Value::as_f64);
+                            if let (Some(d), Some(p99), Some(n)) =
+                                (at("/distance_from_m"), at("/peak_aoi_s/p99"), at("/updates"))
+                            {
+                                if n >= 20.0 && d < 2.0 * r {
+                                    bins.entry(d.to_bits()).or_default().push(p99 * 1e3);
+                                }
+                            }
+                        }
+                    }
+                    let bin = aoi_bin_m(rs);
+                    let pts: Vec<(f64, f64, f64)> = bins
+                        .into_iter()
+                        .map(|(d, xs)| {
+                            let (m, h) = mean_ci95(&xs);
+                            (f64::from_bits(d) + bin / 2.0, m, h)
+                        })
+                        .collect();
+                    Some(Series { name: variant.clone(), points: pts, color: palette(i), markers: true })
+                })
+                .collect();
+            let name = format!("peak_aoi_vs_distance_{r}m");
+            render(
+                &Chart {
+                    title: format!("Peak age of information (p99) vs distance, radius {r} m, {v} vehicles"),
+                    x_label: "transmitter-receiver distance [m]".into(),
+                    y_label: "peak AoI p99 [ms]".into(),
+                    x_range: (0.0, 2.0 * r),
+                    y_range: (0.0, ymax(&series, 100.0)),
+                    series,
+                    hlines: vec![],
                     vlines: vec![],
                     legend_upper_left: true,
                 },

@@ -22,14 +22,16 @@ use v2x_core::rng::mix64;
 use v2x_core::scenario::Scenario;
 use v2x_core::time::SimDuration;
 
-/// The variants a sweep can compare: the paper's adaptive MAC, the 802.11p baseline,
-/// each mechanism switched off in turn, the adaptive MAC with ETSI DCC (reactive or
+/// The variants a sweep can compare: the paper's adaptive MAC, the 802.11p baseline
+/// (at 10 Hz, and at the mean rate the adaptive MAC measured on the same seed:
+/// `baseline-rate-matched`, which needs `adaptive` in the grid), each mechanism switched off in turn, the adaptive MAC with ETSI DCC (reactive or
 /// adaptive) setting the beacon rate instead of the game, LTE-V2X mode 4 (`cv2x-sps`), and each revised model decision put back to
 /// the first version's (one at a time, and all four: `first-version`), plus the
 /// correlated channel.
 pub const VARIANTS: &[&str] = &[
     "adaptive",
     "baseline",
+    "baseline-rate-matched",
     "no-adaptive-cw",
     "no-retransmissions",
     "no-rsu-relaying",
@@ -134,6 +136,13 @@ impl SweepConfig {
         unique("radii_m", &self.radii_m)?;
         unique("vehicles", &self.vehicles)?;
         unique("variants", &self.variants)?;
+        if self.variants.iter().any(|v| v == RATE_MATCHED) && !self.variants.iter().any(|v| v == "adaptive") {
+            return Err(err(
+                "variants",
+                format!("{:?}", self.variants),
+                "baseline-rate-matched runs at the mean rate of the adaptive point with the same seed: add \"adaptive\"",
+            ));
+        }
         for (i, v) in self.variants.iter().enumerate() {
             if !VARIANTS.contains(&v.as_str()) {
                 return Err(err(
@@ -155,7 +164,14 @@ impl SweepConfig {
                     for k in 0..self.seeds {
                         // 63 bits: a TOML integer holds it, so the point's file can be rerun.
                         let seed = mix64(mix64(mix64(self.seed ^ r.to_bits()) ^ u64::from(v)) ^ u64::from(k)) >> 1;
-                        out.push(Point { radius_m: r, vehicles: v, variant: variant.clone(), seed_index: k, seed });
+                        out.push(Point {
+                            radius_m: r,
+                            vehicles: v,
+                            variant: variant.clone(),
+                            seed_index: k,
+                            seed,
+                            rate_hz: None,
+                        });
                     }
                 }
             }
@@ -177,6 +193,10 @@ pub struct Point {
     pub seed_index: u32,
     /// The run's seed.
     pub seed: u64,
+    /// `baseline-rate-matched`: the fixed beacon rate, the mean rate its adaptive point
+    /// measured (set once that point is done) [Hz].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rate_hz: Option<f64>,
 }
 
 impl Point {
@@ -193,6 +213,9 @@ impl Point {
         c.duration_s = duration_s;
         c.seed = self.seed;
         apply_variant(&mut c, &self.variant);
+        if let Some(rate) = self.rate_hz.filter(|_| self.variant == RATE_MATCHED) {
+            c.rate_game.initial_rate_hz = rate;
+        }
         c
     }
 }
@@ -230,12 +253,12 @@ pub fn apply_variant(c: &mut Config, variant: &str) {
         "dcc-reactive" => Some(RatePolicyName::DccReactive),
         "dcc-adaptive" => Some(RatePolicyName::DccAdaptive),
         // A fixed rate, whatever the base scenario's policy.
-        "baseline" | "no-rate-game" | "cv2x-sps" => None,
+        "baseline" | "baseline-rate-matched" | "no-rate-game" | "cv2x-sps" => None,
         // Every other variant keeps the base scenario's policy.
         _ => c.rate_policy,
     };
     c.mechanisms = match variant {
-        "baseline" => {
+        "baseline" | "baseline-rate-matched" => {
             c.mac.cw_min_base = 15;
             c.rate_game.initial_rate_hz = 10.0;
             Mechanisms::NONE
@@ -248,6 +271,8 @@ pub fn apply_variant(c: &mut Config, variant: &str) {
         // LTE-V2X mode 4 at the baseline's fixed 10 Hz: none of the CSMA mechanisms.
         "cv2x-sps" => {
             c.mac.kind = MacKind::Cv2xSps;
+            // LTE-V2X decides by its own SINR threshold; the error curve is 802.11p's.
+            c.phy.error_model = v2x_core::config::ErrorModel::Threshold;
             c.rate_game.initial_rate_hz = 10.0;
             Mechanisms::NONE
         }
@@ -359,7 +384,6 @@ pub fn run_sweep(
     on_done: &(dyn Fn(usize, usize) + Sync),
 ) -> anyhow::Result<(SweepReport, Vec<PointResult>)> {
     use anyhow::Context;
-    use rayon::prelude::*;
     sw.validate()?;
     std::fs::create_dir_all(out.join("points")).with_context(|| format!("creating {}", out.display()))?;
     let points = sw.points();
@@ -388,77 +412,140 @@ pub fn run_sweep(
         };
         admit(&parallel).context("the sweep does not fit: use fewer --jobs")?;
     }
+    let mut points = points;
     let mut results: Vec<Option<PointResult>> = vec![None; points.len()];
-    let mut todo = Vec::new();
-    let (mut stale, mut edited) = (0, 0);
-    for (i, p) in points.iter().enumerate() {
-        let (json, _) = point_paths(out, p);
-        let Ok(text) = std::fs::read_to_string(&json) else {
-            todo.push(i);
-            continue;
-        };
-        let want = scenario_digest(&p.config(base, sw.duration_s));
-        match serde_json::from_str::<PointResult>(&text) {
-            Ok(r) if r.result_digest != result_digest(&r) || r.scenario_digest != scenario_digest(&r.config) => {
-                tracing::warn!(
-                    "sweep point {}: {} does not match its digests (edited?): recomputing it",
-                    p.key(),
-                    json.display()
-                );
-                edited += 1;
-                todo.push(i);
-            }
-            Ok(r) if r.point == *p && r.scenario_digest == want => results[i] = Some(r),
-            Ok(_) => {
-                stale += 1;
-                todo.push(i);
-            }
-            Err(e) => {
-                tracing::warn!("sweep point {}: {} is unreadable ({e}): recomputing it", p.key(), json.display());
-                edited += 1;
-                todo.push(i);
-            }
+    let mut report = SweepReport { total: points.len(), ..SweepReport::default() };
+    let batch = Batch { sw, base, out, jobs, stop, on_done, done: std::sync::atomic::AtomicUsize::new(0) };
+    // First every point that depends on no other, then the rate-matched baseline at the
+    // mean rate its adaptive point (same radius, vehicles and seed) measured.
+    let (matched, first): (Vec<usize>, Vec<usize>) =
+        (0..points.len()).partition(|&i| points[i].variant == RATE_MATCHED);
+    batch.run(&points, &first, &mut results, &mut report)?;
+    let mut ready = Vec::new();
+    for &i in &matched {
+        let p = &points[i];
+        let reference = points.iter().zip(&results).find_map(|(q, r)| {
+            (q.variant == "adaptive"
+                && q.radius_m == p.radius_m
+                && q.vehicles == p.vehicles
+                && q.seed_index == p.seed_index)
+                .then_some(r.as_ref())
+                .flatten()
+        });
+        let rate =
+            reference.and_then(|r| r.summary.pointer("/mean_beacon_rate_hz").and_then(serde_json::Value::as_f64));
+        if let Some(rate) = rate {
+            // The fixed rate's allowed range ([0.01, 1000] Hz).
+            points[i].rate_hz = Some(rate.clamp(0.01, 1000.0));
+            ready.push(i);
         }
     }
-    let reused = points.len() - todo.len();
-    if stale > 0 {
-        tracing::warn!(
-            "{stale} finished points in {} were run with another scenario or version: recomputing them",
-            out.display()
-        );
-    }
-    let done = std::sync::atomic::AtomicUsize::new(reused);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build()?;
-    let computed: Vec<(usize, anyhow::Result<PointResult>)> = pool.install(|| {
-        todo.par_iter()
-            .filter_map(|&i| {
-                if stop.load(Ordering::Relaxed) {
-                    return None;
-                }
-                let p = &points[i];
-                let r = (|| -> anyhow::Result<PointResult> {
-                    let (json, toml_path) = point_paths(out, p);
-                    let c = p.config(base, sw.duration_s);
-                    std::fs::write(&toml_path, toml::to_string_pretty(&c)?)?;
-                    let r = run_point(p, base, sw.duration_s)?;
-                    let tmp = json.with_extension("json.tmp");
-                    std::fs::write(&tmp, serde_json::to_string(&r)?)?;
-                    std::fs::rename(&tmp, &json)?;
-                    Ok(r)
-                })();
-                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-                on_done(n, points.len());
-                Some((i, r))
-            })
-            .collect()
-    });
-    let n_computed = computed.len();
-    for (i, r) in computed {
-        results[i] = Some(r.with_context(|| format!("sweep point {}", points[i].key()))?);
-    }
-    let interrupted = results.iter().any(std::option::Option::is_none);
-    let report = SweepReport { total: points.len(), computed: n_computed, reused, stale, edited, interrupted };
+    batch.run(&points, &ready, &mut results, &mut report)?;
+    report.interrupted = results.iter().any(std::option::Option::is_none);
     Ok((report, results.into_iter().flatten().collect()))
+}
+
+/// The variant that runs the baseline at its adaptive point's mean beacon rate.
+pub const RATE_MATCHED: &str = "baseline-rate-matched";
+
+/// What running a batch of points needs.
+struct Batch<'a> {
+    sw: &'a SweepConfig,
+    base: &'a Config,
+    out: &'a Path,
+    jobs: usize,
+    stop: &'a AtomicBool,
+    on_done: &'a (dyn Fn(usize, usize) + Sync),
+    /// Points finished so far (reused or computed), for `on_done`.
+    done: std::sync::atomic::AtomicUsize,
+}
+
+impl Batch<'_> {
+    /// Reuse or compute the points `which` of `points` into `results`, counting them in
+    /// `report`.
+    fn run(
+        &self,
+        points: &[Point],
+        which: &[usize],
+        results: &mut [Option<PointResult>],
+        report: &mut SweepReport,
+    ) -> anyhow::Result<()> {
+        use anyhow::Context;
+        use rayon::prelude::*;
+        let (sw, base, out) = (self.sw, self.base, self.out);
+        let mut todo = Vec::new();
+        let (mut stale, mut edited) = (0, 0);
+        for &i in which {
+            let p = &points[i];
+            let (json, _) = point_paths(out, p);
+            let Ok(text) = std::fs::read_to_string(&json) else {
+                todo.push(i);
+                continue;
+            };
+            let want = scenario_digest(&p.config(base, sw.duration_s));
+            match serde_json::from_str::<PointResult>(&text) {
+                Ok(r) if r.result_digest != result_digest(&r) || r.scenario_digest != scenario_digest(&r.config) => {
+                    tracing::warn!(
+                        "sweep point {}: {} does not match its digests (edited?): recomputing it",
+                        p.key(),
+                        json.display()
+                    );
+                    edited += 1;
+                    todo.push(i);
+                }
+                Ok(r) if r.point == *p && r.scenario_digest == want => results[i] = Some(r),
+                Ok(_) => {
+                    stale += 1;
+                    todo.push(i);
+                }
+                Err(e) => {
+                    tracing::warn!("sweep point {}: {} is unreadable ({e}): recomputing it", p.key(), json.display());
+                    edited += 1;
+                    todo.push(i);
+                }
+            }
+        }
+        let reused = which.len() - todo.len();
+        if stale > 0 {
+            tracing::warn!(
+                "{stale} finished points in {} were run with another scenario or version: recomputing them",
+                out.display()
+            );
+        }
+        self.done.fetch_add(reused, Ordering::Relaxed);
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(self.jobs.max(1)).build()?;
+        let computed: Vec<(usize, anyhow::Result<PointResult>)> = pool.install(|| {
+            todo.par_iter()
+                .filter_map(|&i| {
+                    if self.stop.load(Ordering::Relaxed) {
+                        return None;
+                    }
+                    let p = &points[i];
+                    let r = (|| -> anyhow::Result<PointResult> {
+                        let (json, toml_path) = point_paths(out, p);
+                        let c = p.config(base, sw.duration_s);
+                        std::fs::write(&toml_path, toml::to_string_pretty(&c)?)?;
+                        let r = run_point(p, base, sw.duration_s)?;
+                        let tmp = json.with_extension("json.tmp");
+                        std::fs::write(&tmp, serde_json::to_string(&r)?)?;
+                        std::fs::rename(&tmp, &json)?;
+                        Ok(r)
+                    })();
+                    let n = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+                    (self.on_done)(n, points.len());
+                    Some((i, r))
+                })
+                .collect()
+        });
+        report.computed += computed.len();
+        report.reused += reused;
+        report.stale += stale;
+        report.edited += edited;
+        for (i, r) in computed {
+            results[i] = Some(r.with_context(|| format!("sweep point {}", points[i].key()))?);
+        }
+        Ok(())
+    }
 }
 
 /// The metrics aggregated over seeds, with the summary.json path of each.
@@ -491,6 +578,12 @@ pub const METRICS: &[(&str, &str)] = &[
     ("relays", "/frames/relays"),
     ("inter_packet_gap_mean_s", "/inter_packet_gap_s/mean"),
     ("peak_aoi_mean_s", "/peak_aoi_s/mean"),
+    ("delivered_per_neighbour_hz", "/awareness/delivered_per_neighbour_hz"),
+    ("awareness_pir_mean_s", "/awareness/inter_packet_gap_s/mean"),
+    ("awareness_pir_p95_s", "/awareness/inter_packet_gap_s/p95"),
+    ("awareness_pir_p99_s", "/awareness/inter_packet_gap_s/p99"),
+    ("awareness_gaps_over_1s", "/awareness/gaps_over_1s"),
+    ("peak_aoi_p99_s", "/peak_aoi_s/p99"),
 ];
 
 /// Mean and half-width of the 95 % confidence interval (Student t) of a sample.

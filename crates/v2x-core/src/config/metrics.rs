@@ -1,5 +1,5 @@
 //! `[metrics]`: what is measured and how (deadline, awareness range, latency budget,
-//! CBR meter, PRR bins, state samples).
+//! CBR meter, PRR and age-of-information bins, state samples).
 
 use super::error::{within, ConfigError};
 use serde::{Deserialize, Serialize};
@@ -24,6 +24,8 @@ pub struct MetricsConfig {
     pub prr_bin_m: f64,
     /// Interval of the per-node state reports (time series) [ms].
     pub state_interval_ms: f64,
+    /// Distance bin of the peak age of information by distance [m].
+    pub aoi_bin_m: f64,
 }
 
 impl Default for MetricsConfig {
@@ -36,6 +38,7 @@ impl Default for MetricsConfig {
             cbr_threshold_dbm: -85.0,
             prr_bin_m: 10.0,
             state_interval_ms: 100.0,
+            aoi_bin_m: 50.0,
         }
     }
 }
@@ -50,6 +53,7 @@ impl MetricsConfig {
         within("metrics.cbr_threshold_dbm", mt.cbr_threshold_dbm, -150.0, 0.0)?;
         within("metrics.prr_bin_m", mt.prr_bin_m, 0.1, 10_000.0)?;
         within("metrics.state_interval_ms", mt.state_interval_ms, 1.0, 3_600_000.0)?;
+        within("metrics.aoi_bin_m", mt.aoi_bin_m, 1.0, 100_000.0)?;
         Ok(())
     }
 }

@@ -122,6 +122,7 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("paper-eval-500m", include_str!("../../../../config/paper-eval-500m.toml")),
     ("paper-eval-1000m", include_str!("../../../../config/paper-eval-1000m.toml")),
     ("realistic-80211p", include_str!("../../../../config/realistic-80211p.toml")),
+    ("etsi-highway", include_str!("../../../../config/etsi-highway.toml")),
     ("hidden-terminal-stress", include_str!("../../../../config/hidden-terminal-stress.toml")),
     ("baseline", include_str!("../../../../config/baseline.toml")),
     ("cv2x-sps", include_str!("../../../../config/cv2x-sps.toml")),

@@ -17,6 +17,18 @@ impl Histogram {
     /// At most this many bins: a longer range gets a coarser resolution.
     pub const MAX_BINS: u64 = 1 << 20;
 
+    /// The fraction of samples over `limit` (None without samples), to the bin: a
+    /// sample counts if its whole bin is over `limit` (a sample within one resolution
+    /// step of `limit` does not).
+    pub fn fraction_over(&self, limit: SimDuration) -> Option<f64> {
+        if self.count == 0 {
+            return None;
+        }
+        let first = (limit.as_nanos() / self.res_ns + 1) as usize;
+        let over: u64 = self.bins.iter().skip(first).sum::<u64>() + self.overflow;
+        Some(over as f64 / self.count as f64)
+    }
+
     /// Bins of `res` up to `max` (longer values go to an overflow bin); the resolution
     /// is coarsened to keep at most [`Histogram::MAX_BINS`] bins (8 MiB).
     pub fn new(res: SimDuration, max: SimDuration) -> Histogram {

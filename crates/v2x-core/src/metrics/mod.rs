@@ -24,7 +24,7 @@ mod report;
 
 pub use counts::{DelayStats, DropCauses, ExternalCounts, FrameCounts, PairCounts, ReceptionCounts, RefusedCounts};
 pub use histogram::Histogram;
-pub use report::{NodeRow, PrrRow, StateRow};
+pub use report::{AoiRow, NodeRow, PrrRow, StateRow};
 
 use crate::protocol::{ExternalInput, Frame, FrameKind, NodeId, NodeState, Refusal};
 use crate::scenario::Scenario;
@@ -177,6 +177,13 @@ pub struct Metrics {
     pub ipg: Histogram,
     /// Peak age of information just before each update.
     pub peak_aoi: Histogram,
+    /// Inter-packet gaps whose later reception was within the awareness range.
+    aw_ipg: Histogram,
+    aoi_bin_m: f64,
+    /// Peak age of information by the distance of the update, bins of `aoi_bin_m`
+    /// (the last bin takes every farther update).
+    aoi_by_distance: Vec<Histogram>,
+    state_interval: SimDuration,
     states: Vec<(NodeId, NodeState, (f64, f64))>,
     generated_in_window: u64,
     anomalies: u64,
@@ -184,6 +191,15 @@ pub struct Metrics {
     emulated: u32,
     stale_after: SimDuration,
     external: Vec<ExternalCounts>,
+}
+
+/// Bins of the peak age of information by distance: the last takes every farther
+/// update (40 KB each, at most 4 MB).
+pub const AOI_BINS: usize = 100;
+
+/// One distance bin's peak-AoI histogram: 1 ms steps to 5 s (beyond: overflow).
+fn aoi_histogram() -> Histogram {
+    Histogram::new(SimDuration::from_millis(1), SimDuration::from_secs_f64(5.0))
 }
 
 fn add_busy(m: &mut BusyMeter, s: SimTime, e: SimTime, warmup: SimTime, end: SimTime, window: SimDuration) {
@@ -235,6 +251,10 @@ impl Metrics {
             last_info: LastInfo::new(v),
             ipg: Histogram::new(SimDuration::from_micros(100), SimDuration::from_secs_f64(60.0)),
             peak_aoi: Histogram::new(SimDuration::from_micros(100), SimDuration::from_secs_f64(60.0)),
+            aw_ipg: Histogram::new(SimDuration::from_micros(100), SimDuration::from_secs_f64(60.0)),
+            aoi_bin_m: sc.aoi_bin_m,
+            aoi_by_distance: Vec::new(),
+            state_interval: sc.state_interval,
             // Exactly the samples a complete run delivers (one per node per interval), so
             // the vector never doubles past what the time series needs.
             states: Vec::with_capacity(
@@ -434,6 +454,10 @@ impl Metrics {
             warmup,
             ipg,
             peak_aoi,
+            aw_ipg,
+            aoi_bin_m,
+            aoi_by_distance,
+            awareness_m,
             ..
         } = self;
         // The beacon whose pairs this frame may settle (none for payloads, or once closed).
@@ -500,6 +524,14 @@ impl Metrics {
                 if t >= *warmup {
                     ipg.add(t - last.0);
                     peak_aoi.add(t - last.1);
+                    if awareness_m.is_none_or(|r| distance_m <= r) {
+                        aw_ipg.add(t - last.0);
+                    }
+                    let b = ((distance_m / *aoi_bin_m) as usize).min(AOI_BINS - 1);
+                    if aoi_by_distance.len() <= b {
+                        aoi_by_distance.resize_with(b + 1, aoi_histogram);
+                    }
+                    aoi_by_distance[b].add(t - last.1);
                 }
                 *last = (t, f.gen_time);
             }

@@ -26,6 +26,36 @@ pub struct NodeRow {
     pub cbr: Option<f64>,
 }
 
+/// The peak age of information of one distance bin.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AoiRow {
+    /// Bin start [m].
+    pub distance_from_m: f64,
+    /// Bin end (None: the last bin, every farther update) [m].
+    pub distance_to_m: Option<f64>,
+    /// Updates (fresh receptions after the warm-up) in the bin.
+    pub updates: u64,
+    /// Their peak age of information [s] (1 ms steps; over 5 s: the largest).
+    pub peak_aoi_s: DelayStats,
+}
+
+/// Unordered pairs of `points` within `range` of each other [m]: sorted by x, each
+/// point scans forward while the x gap is within the range (the points are reordered).
+fn pairs_within(points: &mut [(f64, f64)], range: f64) -> u64 {
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let r2 = range * range;
+    let mut n = 0;
+    for (i, &(x, y)) in points.iter().enumerate() {
+        for &(x2, y2) in &points[i + 1..] {
+            if x2 - x > range {
+                break;
+            }
+            n += u64::from((x2 - x).powi(2) + (y2 - y).powi(2) <= r2);
+        }
+    }
+    n
+}
+
 /// One row of `prr_distance.csv`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PrrRow {
@@ -104,6 +134,67 @@ impl Metrics {
     /// Peak age-of-information statistics.
     pub fn peak_aoi_stats(&self) -> DelayStats {
         DelayStats::of(&self.peak_aoi)
+    }
+
+    /// Inter-packet gaps whose later reception was within the awareness range (all of
+    /// them without a range).
+    pub fn awareness_ipg_stats(&self) -> DelayStats {
+        DelayStats::of(&self.aw_ipg)
+    }
+
+    /// The fraction of the awareness-range inter-packet gaps over `limit` (None
+    /// without any gap).
+    pub fn awareness_gaps_over(&self, limit: SimDuration) -> Option<f64> {
+        self.aw_ipg.fraction_over(limit)
+    }
+
+    /// Vehicle neighbour-time within the awareness range [s]: over the state instants
+    /// t of the span whose beacons are evaluated (warm-up ≤ t < end − deadline), the
+    /// ordered pairs of vehicles within the range at t, times the state interval. The
+    /// denominator of [`Metrics::delivered_per_neighbour_hz`].
+    pub fn neighbour_seconds(&self) -> f64 {
+        let dt = self.state_interval.as_secs_f64();
+        let until = SimTime(self.end.0.saturating_sub(self.deadline.as_nanos()));
+        let range = self.awareness_m.unwrap_or(f64::INFINITY);
+        let rows = self.sorted_states();
+        let mut total = 0u64;
+        let mut xs: Vec<(f64, f64)> = Vec::new();
+        let mut k = 0;
+        while k < rows.len() {
+            let t = rows[k].1.t;
+            let same = rows[k..].iter().take_while(|r| r.1.t == t).count();
+            if t >= self.warmup && t < until {
+                xs.clear();
+                xs.extend(rows[k..k + same].iter().filter(|r| r.0 < self.vehicles).map(|r| r.2));
+                total += pairs_within(&mut xs, range);
+            }
+            k += same;
+        }
+        2.0 * total as f64 * dt
+    }
+
+    /// Beacons delivered within the awareness range per neighbour per second [Hz]: the
+    /// awareness-range pairs delivered over `neighbour_s` ([`Metrics::neighbour_seconds`]). What a
+    /// vehicle learns of each neighbour per second, so a system that sends less is not
+    /// rewarded for it as the BLR rewards it. None without neighbour time.
+    pub fn delivered_per_neighbour_hz(&self, neighbour_s: f64) -> Option<f64> {
+        (neighbour_s > 0.0).then(|| self.awareness.delivered as f64 / neighbour_s)
+    }
+
+    /// The peak age of information by the distance of the update, one row per bin of
+    /// `metrics.aoi_bin_m` that holds an update (the last bin takes every farther one).
+    pub fn aoi_distance_rows(&self) -> Vec<AoiRow> {
+        self.aoi_by_distance
+            .iter()
+            .enumerate()
+            .filter(|(_, h)| h.count() > 0)
+            .map(|(b, h)| AoiRow {
+                distance_from_m: b as f64 * self.aoi_bin_m,
+                distance_to_m: if b + 1 == AOI_BINS { None } else { Some((b + 1) as f64 * self.aoi_bin_m) },
+                updates: h.count(),
+                peak_aoi_s: DelayStats::of(h),
+            })
+            .collect()
     }
 
     /// Beacons generated but never put on air (all, not only evaluated), among those
