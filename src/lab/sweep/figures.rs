@@ -109,6 +109,20 @@ impl<'a> Figures<'a> {
             .collect()
     }
 
+    /// One line per variant of the points at radius `r` and `v` vehicles (variants
+    /// without points left out), from all their seeds at once.
+    fn pooled(&self, r: f64, v: u32, markers: bool, points: &dyn Fn(&[&PointResult]) -> Points) -> Vec<Series> {
+        self.sw
+            .variants
+            .iter()
+            .enumerate()
+            .filter_map(|(i, variant)| {
+                let rs = self.groups.get(&(r.to_bits(), v, variant.clone()))?;
+                Some(Series { name: variant.clone(), points: points(rs), color: palette(i), markers })
+            })
+            .collect()
+    }
+
     /// A chart over the vehicle counts, legend upper left, no marker lines.
     fn vehicles_chart(&self, title: String, y_label: &str, y_range: (f64, f64), series: Vec<Series>) -> Chart {
         Chart {
@@ -185,38 +199,29 @@ impl<'a> Figures<'a> {
     fn aoi_vs_distance(&mut self) -> anyhow::Result<()> {
         let v = self.vehicles.last().copied().unwrap_or(80);
         for &r in &self.radii {
-            let series: Vec<Series> = self
-                .sw
-                .variants
-                .iter()
-                .enumerate()
-                .filter_map(|(i, variant)| {
-                    let rs = self.groups.get(&(r.to_bits(), v, variant.clone()))?;
-                    let mut bins: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
-                    for x in rs {
-                        let rows = x.summary.pointer("/peak_aoi_by_distance").and_then(serde_json::Value::as_array);
-                        for row in rows.into_iter().flatten() {
-                            let at = |p: &str| row.pointer(p).and_then(serde_json::Value::as_f64);
-                            if let (Some(d), Some(p99), Some(n)) =
-                                (at("/distance_from_m"), at("/peak_aoi_s/p99"), at("/updates"))
-                            {
-                                if n >= 20.0 && d < 2.0 * r {
-                                    bins.entry(d.to_bits()).or_default().push(p99 * 1e3);
-                                }
+            let series = self.pooled(r, v, true, &|rs| {
+                let mut bins: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+                for x in rs {
+                    let rows = x.summary.pointer("/peak_aoi_by_distance").and_then(serde_json::Value::as_array);
+                    for row in rows.into_iter().flatten() {
+                        let at = |p: &str| row.pointer(p).and_then(serde_json::Value::as_f64);
+                        if let (Some(d), Some(p99), Some(n)) =
+                            (at("/distance_from_m"), at("/peak_aoi_s/p99"), at("/updates"))
+                        {
+                            if n >= 20.0 && d < 2.0 * r {
+                                bins.entry(d.to_bits()).or_default().push(p99 * 1e3);
                             }
                         }
                     }
-                    let bin = aoi_bin_m(rs);
-                    let pts: Vec<(f64, f64, f64)> = bins
-                        .into_iter()
-                        .map(|(d, xs)| {
-                            let (m, h) = mean_ci95(&xs);
-                            (f64::from_bits(d) + bin / 2.0, m, h)
-                        })
-                        .collect();
-                    Some(Series { name: variant.clone(), points: pts, color: palette(i), markers: true })
-                })
-                .collect();
+                }
+                let bin = aoi_bin_m(rs);
+                bins.into_iter()
+                    .map(|(d, xs)| {
+                        let (m, h) = mean_ci95(&xs);
+                        (f64::from_bits(d) + bin / 2.0, m, h)
+                    })
+                    .collect()
+            });
             let name = format!("peak_aoi_vs_distance_{r}m");
             render(
                 &Chart {
@@ -304,30 +309,23 @@ impl<'a> Figures<'a> {
     fn prr_vs_distance(&mut self) -> anyhow::Result<()> {
         let v = self.vehicles.last().copied().unwrap_or(80);
         for &r in &self.radii {
-            let series: Vec<Series> = self
-                .sw
-                .variants
-                .iter()
-                .enumerate()
-                .filter_map(|(i, variant)| {
-                    let rs = self.groups.get(&(r.to_bits(), v, variant.clone()))?;
-                    let mut bins: BTreeMap<u64, (u64, u64)> = BTreeMap::new();
-                    for x in rs {
-                        for &(d, a, ok) in &x.prr {
-                            let e = bins.entry(d.to_bits()).or_default();
-                            e.0 += a;
-                            e.1 += ok;
-                        }
+            let series = self.pooled(r, v, false, &|rs| {
+                let mut bins: BTreeMap<u64, (u64, u64)> = BTreeMap::new();
+                for x in rs {
+                    for &(d, a, ok) in &x.prr {
+                        let e = bins.entry(d.to_bits()).or_default();
+                        e.0 += a;
+                        e.1 += ok;
                     }
-                    let mut pts: Vec<(f64, f64, f64)> = bins
-                        .into_iter()
-                        .filter(|(_, (a, _))| *a >= 20)
-                        .map(|(d, (a, ok))| (f64::from_bits(d) + 5.0, ok as f64 / a as f64, 0.0))
-                        .collect();
-                    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    Some(Series { name: variant.clone(), points: pts, color: palette(i), markers: false })
-                })
-                .collect();
+                }
+                let mut pts: Vec<(f64, f64, f64)> = bins
+                    .into_iter()
+                    .filter(|(_, (a, _))| *a >= 20)
+                    .map(|(d, (a, ok))| (f64::from_bits(d) + 5.0, ok as f64 / a as f64, 0.0))
+                    .collect();
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                pts
+            });
             let name = format!("prr_vs_distance_{r}m");
             render(
                 &Chart {
