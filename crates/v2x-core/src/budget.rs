@@ -115,7 +115,7 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
         // At most one frame per node on air, each with 18 B of links per node.
         (format!("frames on air ({n} × {n} links)"), 18 * n * n.min(1 + frames_on_air_bound(sc))),
         (
-            "delay histograms".into(),
+            "histograms (delay, gaps, peak AoI)".into(),
             // The delay, the two inter-packet-gap and the peak-AoI histograms, and the
             // peak AoI by distance (at most AOI_BINS of 5 001 bins).
             8 * (crate::metrics::Histogram::MAX_BINS.min(per(deadline * 1e6) + 1)
@@ -231,8 +231,9 @@ mod tests {
             }),
             Hosting::Direct,
         );
-        let hist = dl.parts.iter().find(|p| p.0 == "delay histograms").unwrap().1;
-        assert!(hist < 20 * MIB, "the delay histogram is bounded: {}", human(hist));
+        let hist = dl.parts.iter().find(|p| p.0.starts_with("histograms")).unwrap().1;
+        // 8 MiB of delay bins at most, 3 × 4.6 MiB of gap and AoI bins, 3.8 MiB by distance.
+        assert!(hist < 28 * MIB, "the histograms are bounded: {}", human(hist));
         assert!(dl.total() < 8 * (1 << 30), "{}", dl.describe());
         let limit = MemoryLimit { bytes: 1 << 34, why: "a test".into() };
         assert!(check(&big, Some(&limit)).unwrap_err().to_string().contains("needs about"));
