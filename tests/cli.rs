@@ -175,6 +175,21 @@ fn outputs_that_cannot_be_written_leave_no_temporary_files() {
     assert!(left.is_empty(), "temporary files left: {left:?}");
 }
 
+/// A long recorded run into `out`, 1.5 s after its start (under way, recording), and
+/// its pid.
+fn long_recorded_run(out: &std::path::Path) -> (std::process::Child, String) {
+    let child = command()
+        .args(["run", "--transport", "direct", "--quiet", "--vehicles", "500", "--radius", "500"])
+        .args(["--duration", "600", "--seed", "8", "--record", "--out"])
+        .arg(out)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let pid = child.id().to_string();
+    (child, pid)
+}
+
 #[test]
 fn a_second_signal_aborts_with_its_own_code_and_the_folder_says_so() {
     let d = tempfile::tempdir().unwrap();
@@ -187,15 +202,7 @@ fn a_second_signal_aborts_with_its_own_code_and_the_folder_says_so() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(!out.join("INCOMPLETE").exists(), "a finished run leaves no marker");
-    let child = command()
-        .args(["run", "--transport", "direct", "--quiet", "--vehicles", "500", "--radius", "500"])
-        .args(["--duration", "600", "--seed", "8", "--record", "--out"])
-        .arg(&out)
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let pid = child.id().to_string();
+    let (child, pid) = long_recorded_run(&out);
     std::process::Command::new("kill").args(["-INT", &pid]).status().unwrap();
     std::thread::sleep(std::time::Duration::from_millis(50));
     std::process::Command::new("kill").args(["-INT", &pid]).status().unwrap();
@@ -208,15 +215,7 @@ fn a_second_signal_aborts_with_its_own_code_and_the_folder_says_so() {
     // The recording under way is never left under its final name.
     assert!(!out.join("bag/v2x_0.mcap").exists() && !out.join("bag/metadata.yaml").exists());
     // Nor one finished after the first signal, while the other outputs were written.
-    let child = command()
-        .args(["run", "--transport", "direct", "--quiet", "--vehicles", "500", "--radius", "500"])
-        .args(["--duration", "600", "--seed", "8", "--record", "--out"])
-        .arg(&out)
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let pid = child.id().to_string();
+    let (child, pid) = long_recorded_run(&out);
     std::process::Command::new("kill").args(["-INT", &pid]).status().unwrap();
     let t0 = std::time::Instant::now();
     while !out.join("bag/v2x_0.mcap").exists() && t0.elapsed() < std::time::Duration::from_secs(60) {
