@@ -745,6 +745,30 @@ mod tests {
     }
 
     #[test]
+    fn every_shipped_sweep_is_valid_and_docs_figures_sh_runs_it() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let figures = std::fs::read_to_string(root.join("docs/figures.sh")).unwrap();
+        let mut n = 0;
+        for entry in std::fs::read_dir(root.join("config/sweeps")).unwrap() {
+            let path = entry.unwrap().path();
+            let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+            let text = std::fs::read_to_string(&path).unwrap();
+            let sw = SweepConfig::from_toml_str(&text, &path.display().to_string()).unwrap();
+            sw.validate().unwrap_or_else(|e| panic!("{name}: {e}"));
+            let base = match &sw.base_preset {
+                Some(p) => Config::preset(p).unwrap(),
+                None => Config::default(),
+            };
+            for p in sw.points() {
+                p.config(&base, sw.duration_s).validate().unwrap_or_else(|e| panic!("{name} {}: {e}", p.key()));
+            }
+            assert!(figures.contains(&format!(" {name}")), "docs/figures.sh does not run {name}");
+            n += 1;
+        }
+        assert!(n >= 9, "{n} sweep files");
+    }
+
+    #[test]
     fn bad_sweeps_are_rejected() {
         let e = SweepConfig::from_toml_str("variants = [\"adaptive\", \"fast\"]", "t").unwrap().validate().unwrap_err();
         assert!(e.to_string().contains("variants[1]") && e.to_string().contains("baseline"), "{e}");
