@@ -11,15 +11,16 @@ with its own random numbers, and the decodes of both are counted by this script,
 way: every beacon generated in the window, at every other vehicle.
 
 Variants: `threshold` (no fast fading), `nakagami` (ns-3's NakagamiPropagationLossModel
-against ours, same m steps), and `curve` (Nakagami with v2x-emu's NIST curve at the
-minimum SINR against ns-3's NistErrorRateModel per chunk; reported, not judged: the two
-differ on purpose, docs/model.md).
+against ours, same m steps), `threshold-ns3-sinr` (ns-3's own chunk SINR, which misses
+interference after a preamble-detection switch: docs/validation.md) and `curve`
+(Nakagami with v2x-emu's NIST curve at the minimum SINR against ns-3's
+NistErrorRateModel per chunk). The last two are reported, not judged.
 
 Judged, for `threshold` and `nakagami`: overall PRR within 0.5 percentage points, and
 every distance bin holding 10 000 attempts or more within 1.5 points. Exit 1 if not.
 
 Run it with the ns-3 Python of tests/peers/ns3/setup.sh:
-  target/ns3/venv/bin/python tests/peers/ns3/validate.py [--duration 30] [--markdown FILE]
+  target/ns3/venv/bin/python tests/peers/ns3/validate.py [--duration 120] [--markdown FILE]
 """
 import argparse
 import json
@@ -305,7 +306,8 @@ def report(results, args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--exe", default=str(ROOT / "target/release/v2x-emu"))
-    ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--duration", type=float, default=120.0,
+                    help="simulated seconds; the tolerances need about 120 s of attempts")
     ap.add_argument("--warmup", type=float, default=1.0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--bandwidth-hz", type=float, default=1.08e6,
