@@ -15,5 +15,6 @@ float64 sinr_db
 float64 distance_m
 # Line of sight on this link for this frame.
 bool los
-# The bytes of a KIND_PAYLOAD frame (empty for beacons and relays).
+# The bytes of a KIND_PAYLOAD frame; of a beacon or relay with beacons.format = "cam",
+# its CAM as a GeoNetworking packet (GN + BTP-B + CAM); empty with fixed beacons.
 uint8[] payload

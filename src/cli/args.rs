@@ -283,6 +283,15 @@ pub(crate) struct SurfaceArgs {
     /// A viewer that reads nothing for this long while messages wait is disconnected [s].
     #[arg(long, value_name = "S", default_value_t = 10.0)]
     pub(crate) foxglove_idle_timeout: f64,
+    /// Capture every frame put on air into FILE, a pcap of 802.11 frames with radiotap
+    /// headers that Wireshark dissects (GeoNetworking, BTP, CAM with beacons.format =
+    /// "cam"); stamped with simulated time (docs/messages.md).
+    #[arg(long, value_name = "FILE")]
+    pub(crate) pcap: Option<PathBuf>,
+    /// Capture what each node decoded into DIR/<node>.pcap, with the received power and
+    /// the SINR in the radiotap header (docs/messages.md).
+    #[arg(long, value_name = "DIR")]
+    pub(crate) pcap_rx: Option<PathBuf>,
 }
 
 impl SurfaceArgs {
@@ -320,6 +329,11 @@ impl SurfaceArgs {
                 eprintln!("live view: WARNING: served beyond this host (--foxglove-public): anyone who reaches {url} sees the run");
             }
             sinks.0.push(Box::new(view));
+        }
+        if self.pcap.is_some() || self.pcap_rx.is_some() {
+            let w = v2x_record::pcap::PcapWriter::create(sc.clone(), self.pcap.as_deref(), self.pcap_rx.as_deref())
+                .map_err(|e| anyhow::anyhow!("--pcap: {e}"))?;
+            sinks.0.push(Box::new(w));
         }
         Ok(sinks)
     }

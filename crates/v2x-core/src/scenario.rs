@@ -1,8 +1,8 @@
 //! A validated scenario: the config turned into the typed parameters the model uses.
 
 use crate::config::{
-    Config, ConfigError, DccConfig, GameClock, MacKind, Mechanisms, MobilityModel, RateChange, RatePolicyName,
-    RsuCwMode, SpsConfig,
+    BeaconFormat, Config, ConfigError, DccConfig, GameClock, MacKind, Mechanisms, MobilityModel, RateChange,
+    RatePolicyName, RsuCwMode, SpsConfig,
 };
 use crate::mac::csma::CwRule;
 use crate::mobility::{Grid, ManhattanParams};
@@ -152,6 +152,57 @@ pub struct Scenario {
     pub noise_density_dbm_hz: f64,
     /// Receiver noise figure [dB].
     pub noise_figure_db: f64,
+    /// CAM beacons (`beacons.format = "cam"`): their generation rules; None for the
+    /// paper's fixed beacons.
+    pub cam: Option<CamRules>,
+    /// The area's centre on the Earth (CAM positions, captures).
+    pub geo: v2x_etsi::geo::GeoOrigin,
+}
+
+/// The CAM generation rules of a scenario (EN 302 637-2 § 6.1.3), in simulated time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CamRules {
+    /// T_CheckCamGen.
+    pub check: SimDuration,
+    /// T_GenCamMin.
+    pub gen_min: SimDuration,
+    /// T_GenCamMax.
+    pub gen_max: SimDuration,
+    /// N_GenCam [CAMs].
+    pub n_gen_cam: u32,
+    /// Heading change that triggers a CAM [rad].
+    pub heading_threshold_rad: f64,
+    /// Position change that triggers a CAM [m].
+    pub position_threshold_m: f64,
+    /// Speed change that triggers a CAM [m/s].
+    pub speed_threshold_mps: f64,
+    /// Interval of the low-frequency container.
+    pub low_frequency: SimDuration,
+    /// Path history length [points].
+    pub path_history_points: usize,
+    /// Vehicle length [m].
+    pub vehicle_length_m: f64,
+    /// Vehicle width [m].
+    pub vehicle_width_m: f64,
+}
+
+impl CamRules {
+    fn new(c: &crate::config::CamConfig) -> CamRules {
+        let ms = |v: u32| SimDuration::from_millis(u64::from(v));
+        CamRules {
+            check: ms(c.check_interval_ms),
+            gen_min: ms(c.gen_min_ms),
+            gen_max: ms(c.gen_max_ms),
+            n_gen_cam: c.n_gen_cam,
+            heading_threshold_rad: c.heading_threshold_deg.to_radians(),
+            position_threshold_m: c.position_threshold_m,
+            speed_threshold_mps: c.speed_threshold_mps,
+            low_frequency: ms(c.low_frequency_interval_ms),
+            path_history_points: c.path_history_points as usize,
+            vehicle_length_m: c.vehicle_length_m,
+            vehicle_width_m: c.vehicle_width_m,
+        }
+    }
 }
 
 impl Scenario {
@@ -250,6 +301,8 @@ impl Scenario {
             sps: (c.mac.kind == MacKind::Cv2xSps).then(|| c.mac.sps.clone()),
             noise_density_dbm_hz: c.phy.noise_density_dbm_hz,
             noise_figure_db: c.phy.noise_figure_db,
+            cam: (c.beacons.format == BeaconFormat::Cam).then(|| CamRules::new(&c.beacons.cam)),
+            geo: v2x_etsi::geo::GeoOrigin::new(c.geo.origin_lat_deg, c.geo.origin_lon_deg),
         })
     }
 

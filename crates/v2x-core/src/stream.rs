@@ -15,7 +15,7 @@
 //! so a consumer that needs time order sorts (the recording does).
 
 use crate::mobility::Kinematics;
-use crate::protocol::{ExternalInput, NodeId, NodeState, RxInfo};
+use crate::protocol::{ExternalInput, Frame, NodeId, NodeState, Payload, RxInfo};
 use crate::time::{SimDuration, SimTime};
 
 /// The period of `/v2x/channel/stats` in simulated time.
@@ -43,9 +43,32 @@ pub struct StatsSample {
     pub lag_s: f64,
 }
 
+/// A frame as it went on air (for captures: `--pcap`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AirFrame {
+    /// Start of the frame on air.
+    pub t: SimTime,
+    /// End of the frame on air.
+    pub end: SimTime,
+    /// The transmitter.
+    pub sender: NodeId,
+    /// The transmitter's frame count before this one (its 802.11 sequence number,
+    /// modulo 4096, in a capture).
+    pub tx_seq: u64,
+    /// The frame.
+    pub frame: Frame,
+    /// Transmit power [dBm].
+    pub tx_power_dbm: f64,
+    /// Its bytes: a payload's, or a CAM's GeoNetworking packet (None for the paper's
+    /// fixed beacons).
+    pub payload: Option<Payload>,
+}
+
 /// One event of the user-facing stream.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StreamEvent {
+    /// A frame went on air (every transmission, in the engine's start order).
+    OnAir(Box<AirFrame>),
     /// Node `node` decoded a frame; `index` is its per-receiver delivery index.
     Rx {
         /// Receiver.
@@ -94,6 +117,7 @@ impl StreamEvent {
     /// The simulated instant the event belongs to (the log time of a recording).
     pub fn time(&self) -> SimTime {
         match self {
+            StreamEvent::OnAir(f) => f.t,
             StreamEvent::Rx { info, .. } => info.t,
             StreamEvent::State { state, .. } => state.t,
             StreamEvent::Stats(s) => s.t,

@@ -127,7 +127,8 @@ impl RxFrame {
             sinr_db: self.sinr_db,
             distance_m: finite(M, "distance_m", self.distance_m)?,
             los: self.los,
-            payload: (self.frame.kind == 2).then(|| self.payload.as_slice().into()),
+            // A payload frame's bytes, or a CAM's (beacons.format = "cam").
+            payload: (self.frame.kind == 2 || !self.payload.is_empty()).then(|| self.payload.as_slice().into()),
         })
     }
 }
@@ -177,7 +178,8 @@ impl TxRequest {
             aifs: SimDuration(self.aifs_ns),
             backoff_slots: self.backoff_slots,
             cw: self.cw,
-            payload: (self.frame.kind == 2).then(|| self.payload.as_slice().into()),
+            // A payload frame's bytes, or a CAM's (beacons.format = "cam").
+            payload: (self.frame.kind == 2 || !self.payload.is_empty()).then(|| self.payload.as_slice().into()),
             sps: match self.sps.as_slice() {
                 [] => None,
                 [g] => Some(g.into()),

@@ -81,7 +81,8 @@ ros_msg! {
         distance_m: f64,
         /// Line of sight.
         los: bool,
-        /// The bytes of a payload frame (empty for beacons and relays).
+        /// The bytes of a payload frame; of a beacon or relay, its CAM's GeoNetworking packet
+        /// with `beacons.format = "cam"` (empty with fixed beacons).
         payload: Vec<u8>,
     }
 }
@@ -178,7 +179,7 @@ ros_msg! {
         backoff_slots: u32,
         /// Contention window the backoff was drawn from [slots].
         cw: u32,
-        /// The bytes of a payload frame (empty otherwise).
+        /// The bytes of a payload frame, or of a CAM beacon or relay (empty otherwise).
         payload: Vec<u8>,
         /// LTE-V2X: exactly one grant (empty for CSMA access).
         sps: Vec<SpsGrant>,

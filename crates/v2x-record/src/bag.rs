@@ -423,6 +423,8 @@ impl Sink for BagWriter {
                     self.push(s.t, Class::Stats, 0, self.stats, cdr_bytes(&m));
                 }
                 StreamEvent::Input { node, t, input } => self.input(*node, *t, input),
+                // The air goes into a capture (`--pcap`), not the bag.
+                StreamEvent::OnAir(_) => {}
                 StreamEvent::Down { node, .. } => {
                     if let Some(d) = self.down.get_mut(*node as usize) {
                         *d = true;

@@ -15,3 +15,4 @@ pub mod files;
 pub mod inputs;
 pub mod live;
 mod order;
+pub mod pcap;

@@ -377,7 +377,7 @@ impl Sink for LiveView {
                     let m = msgs::ChannelStats::from(s);
                     self.log(1, s.t, &cdr_bytes(&m));
                 }
-                StreamEvent::Input { .. } | StreamEvent::Down { .. } => {}
+                StreamEvent::Input { .. } | StreamEvent::Down { .. } | StreamEvent::OnAir(_) => {}
             }
         }
         while self.next_clock <= now {

@@ -154,6 +154,17 @@ impl ChannelEngine {
             self.sc.phy.airtime_for(p.req.frame.air_bytes)
         };
         let end = t + airtime.max(crate::time::SimDuration(1));
+        if let Some(tap) = &mut self.tap {
+            tap.events.push(crate::stream::StreamEvent::OnAir(Box::new(crate::stream::AirFrame {
+                t,
+                end,
+                sender: i,
+                tx_seq,
+                frame: p.req.frame,
+                tx_power_dbm: p.req.tx_power_dbm,
+                payload: p.req.payload.clone(),
+            })));
+        }
         self.metrics.on_tx_start(i, &p.req.frame, p.req.cw, t);
         self.out.push((i, Downlink::TxStarted { req_id: p.req.req_id, t }));
         self.air.push(OnAir { id, tx: i, tx_seq, req: p.req, start: t, links });

@@ -124,12 +124,27 @@ impl ChannelEngine {
                     return bad("frame.air_bytes", req.frame.air_bytes.to_string(), "[1, 65535] bytes");
                 }
                 let payload_frame = req.frame.kind == FrameKind::Payload;
-                if payload_frame != req.payload.is_some() {
+                // Payloads carry their bytes; beacons and relays theirs with CAMs only.
+                let cams = self.sc.cam.is_some();
+                if (payload_frame || cams) != req.payload.is_some() {
                     return bad(
                         "payload",
                         format!("{:?}", req.payload.as_ref().map(|p| p.len())),
-                        "bytes with a payload frame only",
+                        if cams {
+                            "bytes with every frame: beacons.format = \"cam\""
+                        } else {
+                            "bytes with a payload frame only"
+                        },
                     );
+                }
+                if let Some(p) = req.payload.as_ref().filter(|_| cams && !payload_frame) {
+                    if p.len() as u32 + v2x_etsi::air::MAC_OVERHEAD_BYTES != req.frame.air_bytes {
+                        return bad(
+                            "frame.air_bytes",
+                            req.frame.air_bytes.to_string(),
+                            "the packet's length plus 802.11's headers (38 bytes)",
+                        );
+                    }
                 }
                 if payload_frame && !self.sc.is_external(from) {
                     return bad("frame.kind", "payload".into(), "payload frames from external vehicles only");
@@ -156,7 +171,9 @@ impl ChannelEngine {
                     }
                     (None, None) => {}
                 }
-                if req.payload.as_ref().is_some_and(|p| p.len() > self.sc.external.max_payload_bytes as usize) {
+                if payload_frame
+                    && req.payload.as_ref().is_some_and(|p| p.len() > self.sc.external.max_payload_bytes as usize)
+                {
                     return bad(
                         "payload",
                         format!("{} bytes", req.payload.as_ref().map_or(0, |p| p.len())),

@@ -10,6 +10,7 @@
 //! and adds the few that span sections.
 
 mod area;
+mod beacons;
 mod error;
 mod mac;
 mod mechanisms;
@@ -23,6 +24,7 @@ mod rsus;
 mod vehicles;
 
 pub use area::AreaConfig;
+pub use beacons::{BeaconFormat, BeaconsConfig, CamConfig, GeoConfig};
 pub use error::{toml_error, ConfigError};
 pub use mac::{MacConfig, MacKind, SpsConfig};
 pub use mechanisms::Mechanisms;
@@ -83,6 +85,12 @@ pub struct Config {
     pub metrics: MetricsConfig,
     /// External vehicles' settings.
     pub external: ExternalConfig,
+    /// What a beacon is on air: the paper's record or an ETSI CAM.
+    #[serde(skip_serializing_if = "BeaconsConfig::is_default")]
+    pub beacons: BeaconsConfig,
+    /// Where the area lies on the Earth (for CAM positions and captures).
+    #[serde(skip_serializing_if = "GeoConfig::is_default")]
+    pub geo: GeoConfig,
 }
 
 impl Default for Config {
@@ -105,6 +113,8 @@ impl Default for Config {
             power_game: PowerGameConfig::default(),
             metrics: MetricsConfig::default(),
             external: ExternalConfig::default(),
+            beacons: BeaconsConfig::default(),
+            geo: GeoConfig::default(),
         }
     }
 }
@@ -212,6 +222,9 @@ impl Config {
         self.validate_sps_use()?;
         self.power_game.validate()?;
         self.metrics.validate()?;
+        self.beacons.validate()?;
+        self.geo.validate()?;
+        beacons::check_format_with_sps(self.beacons.format, self.mac.kind == MacKind::Cv2xSps)?;
         let nodes = self.vehicles.count + self.rsus.count;
         if self.propagation.shadowing == Shadowing::Correlated && nodes > MAX_CORRELATED_NODES {
             return Err(range_err(

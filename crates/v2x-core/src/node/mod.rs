@@ -3,6 +3,7 @@
 //! Pure and deterministic: inputs are [`Downlink`]s and the current [`SimTime`],
 //! outputs are [`Uplink`]s; each machine reports when it next needs to run.
 
+pub mod cam;
 mod rsu;
 mod vehicle;
 

@@ -5,7 +5,8 @@
 use crate::mac::csma::DensityEstimator;
 use crate::mobility::Kinematics;
 use crate::protocol::{
-    Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Reactivity, Ready, TxEndReaction, TxRequest, Uplink,
+    Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Payload, Reactivity, Ready, TxEndReaction, TxRequest,
+    Uplink,
 };
 use crate::rng::{node_rng, Stream};
 use crate::scenario::Scenario;
@@ -15,9 +16,11 @@ use rand_chacha::ChaCha8Rng;
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::Arc;
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct QueuedRelay {
     frame: Frame,
+    /// The beacon's bytes as received (a CAM relayed is the same bytes).
+    bytes: Option<Payload>,
     enqueued: SimTime,
 }
 
@@ -106,7 +109,7 @@ impl Rsu {
                 aifs: self.sc.aifs,
                 backoff_slots,
                 cw,
-                payload: None,
+                payload: q.bytes,
                 sps: None,
             }));
             self.pending = Some((req_id, (q.frame.origin, q.frame.msg_id)));
@@ -173,7 +176,7 @@ impl NodeMachine for Rsu {
                                 self.dropped += 1;
                             }
                             let frame = Frame { sender: self.id, kind: FrameKind::Relay, ..f };
-                            self.queue.push_back(QueuedRelay { frame, enqueued: rx.t });
+                            self.queue.push_back(QueuedRelay { frame, bytes: rx.payload.clone(), enqueued: rx.t });
                         }
                     }
                     FrameKind::Payload => {}

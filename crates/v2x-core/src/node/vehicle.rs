@@ -7,6 +7,7 @@ use crate::config::{GameClock, RateChange, RatePolicyName};
 use crate::mac::csma::{doubled_cw, DensityEstimator};
 use crate::mac::sps::SpsMac;
 use crate::mobility::{Kinematics, Manhattan};
+use crate::node::cam::{CamGenerator, CamMotion};
 use crate::policy::dcc::{Limeric, ReactiveDcc};
 use crate::policy::RatePolicy;
 use crate::protocol::{
@@ -55,9 +56,11 @@ enum Phase {
 }
 
 /// The beacon a vehicle is currently trying to deliver.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct Service {
     frame: Frame,
+    /// The CAM's bytes (None for the paper's fixed beacon).
+    bytes: Option<Payload>,
     cw: u32,
     req_id: u64,
     phase: Phase,
@@ -82,7 +85,7 @@ pub struct Vehicle {
     next_rate_update: Option<SimTime>,
     next_state: SimTime,
     service: Option<Service>,
-    queued: Option<Frame>,
+    queued: Option<(Frame, Option<Payload>)>,
     next_req: u64,
     dropped: u32,
     out: VecDeque<Uplink>,
@@ -96,6 +99,9 @@ pub struct Vehicle {
     sps: Option<Box<SpsMac>>,
     /// The SPS request not on air yet, and its grant.
     sps_pending: Option<(u64, SpsGrant)>,
+    /// CAM beacons (`beacons.format = "cam"`): the generation rules' state and the
+    /// heading last seen in motion (a standing vehicle keeps it).
+    cam: Option<Box<(CamGenerator, f64)>>,
 }
 
 /// The rate policy of the scenario's vehicles.
@@ -180,6 +186,7 @@ impl Vehicle {
             retx_due: false,
             sps: sc.sps.as_ref().map(|c| Box::new(SpsMac::new(c, sc.beacon_bytes, rate_hz))),
             sps_pending: None,
+            cam: sc.cam.as_ref().map(|r| Box::new((CamGenerator::new(r), kin.heading_rad()))),
             sc,
         }
     }
@@ -284,7 +291,7 @@ impl Vehicle {
         self.density.count(t)
     }
 
-    fn submit(&mut self, frame: Frame, cw: u32) -> u64 {
+    fn submit(&mut self, frame: Frame, bytes: Option<Payload>, cw: u32) -> u64 {
         let req_id = self.next_req;
         self.next_req += 1;
         let backoff_slots = self.rng.random_range(0..=cw);
@@ -295,22 +302,90 @@ impl Vehicle {
             aifs: self.sc.aifs,
             backoff_slots,
             cw,
-            payload: None,
+            payload: bytes,
             sps: None,
         }));
         req_id
     }
 
-    fn start_service(&mut self, frame: Frame, now: SimTime) {
+    fn start_service(&mut self, frame: Frame, bytes: Option<Payload>, now: SimTime) {
         let cw = self.sc.cw.cw_min(self.density.count(now));
-        let req_id = self.submit(frame, cw);
-        self.service = Some(Service { frame, cw, req_id, phase: Phase::Pending, acked: false });
+        let req_id = self.submit(frame, bytes.clone(), cw);
+        self.service = Some(Service { frame, bytes, cw, req_id, phase: Phase::Pending, acked: false });
+    }
+
+    /// The CAM check at `now` (`beacons.format = "cam"`): generate if the rules say so;
+    /// the next check comes T_CheckCamGen later whatever the rate policy does.
+    fn cam_check(&mut self, now: SimTime) {
+        let sc = Arc::clone(&self.sc);
+        let Some(rules) = sc.cam.as_ref() else { return };
+        let check = rules.check;
+        let motion = self.cam_motion(now);
+        let dcc = CamGenerator::dcc_interval(rules, self.rate_hz);
+        let fire = self.cam.as_mut().and_then(|c| c.0.check(rules, now, &motion, dcc)).is_some();
+        if fire {
+            self.generate(now);
+        }
+        self.next_gen = now + check;
+    }
+
+    /// Where the vehicle is and which way it goes, for the CAM rules and its contents.
+    fn cam_motion(&mut self, now: SimTime) -> CamMotion {
+        let (x_m, y_m) = self.kin.position_at(now);
+        let speed_mps = self.kin.speed_mps();
+        let heading_rad = match self.cam.as_mut() {
+            // A standing vehicle keeps the heading it last moved in.
+            Some(c) if speed_mps < 1e-3 => c.1,
+            Some(c) => {
+                c.1 = self.kin.heading_rad();
+                c.1
+            }
+            None => self.kin.heading_rad(),
+        };
+        CamMotion { x_m, y_m, speed_mps, heading_rad }
+    }
+
+    /// The CAM of a beacon generated at `now`: its GeoNetworking packet (what follows
+    /// LLC/SNAP on air).
+    fn encode_cam(&mut self, now: SimTime) -> Payload {
+        let motion = self.cam_motion(now);
+        let sc = Arc::clone(&self.sc);
+        let (rules, geo) = (sc.cam.as_ref().expect("CAM rules with CAM beacons"), sc.geo);
+        let lf = self.cam.as_mut().and_then(|c| c.0.generated(rules, now, &motion));
+        // Straight segments between instantaneous turns: curvature and yaw rate 0; an
+        // external stack's are not known.
+        let known = (!self.is_external()).then_some(0.0);
+        let ms = |t: SimTime| t.as_nanos() / 1_000_000;
+        let f = v2x_etsi::cam::CamFields {
+            station_id: self.id,
+            rsu: false,
+            t_ms: ms(now),
+            x_m: motion.x_m,
+            y_m: motion.y_m,
+            speed_mps: motion.speed_mps,
+            heading_deg: v2x_etsi::geo::heading_from_north_deg(motion.heading_rad),
+            backward: false,
+            length_m: rules.vehicle_length_m,
+            width_m: rules.vehicle_width_m,
+            curvature_per_m: known,
+            yaw_rate_dps: known,
+            low_frequency: lf.map(|h| {
+                h.into_iter().map(|(x_m, y_m, t)| v2x_etsi::cam::PathPoint { x_m, y_m, t_ms: ms(t) }).collect()
+            }),
+        };
+        // Every field is clamped to its ASN.1 range before encoding.
+        v2x_etsi::cam::cam_packet(&geo, &f).expect("a CAM within its ranges encodes").into()
     }
 
     fn generate(&mut self, now: SimTime) {
         let msg_id = self.next_msg;
         self.next_msg += 1;
         let (x_m, y_m) = self.kin.position_at(now);
+        let bytes = self.sc.cam.is_some().then(|| self.encode_cam(now));
+        let air_bytes = match &bytes {
+            Some(b) => b.len() as u32 + v2x_etsi::air::MAC_OVERHEAD_BYTES,
+            None => self.sc.beacon_bytes,
+        };
         let frame = Frame {
             sender: self.id,
             kind: FrameKind::Beacon,
@@ -318,7 +393,7 @@ impl Vehicle {
             msg_id,
             gen_time: now,
             attempt: 0,
-            air_bytes: self.sc.beacon_bytes,
+            air_bytes,
             x_m,
             y_m,
             speed_mps: self.kin.speed_mps(),
@@ -326,7 +401,9 @@ impl Vehicle {
         };
         self.out.push_back(Uplink::Generated { msg_id, gen_time: now });
         self.last_gen = Some(now);
-        self.next_gen = now + interval(self.rate_hz);
+        if self.sc.cam.is_none() {
+            self.next_gen = now + interval(self.rate_hz);
+        }
         if let Some(sps) = self.sps.as_mut() {
             // A beacon not on air yet is superseded in its own subframe; otherwise the
             // next reserved one (after a keep-or-reselect draw, or a new selection).
@@ -354,21 +431,21 @@ impl Vehicle {
         }
         if self.payload_tx.as_ref().is_some_and(|p| p.on_air) {
             // The radio is sending a payload: the beacon goes right after it.
-            if self.queued.replace(frame).is_some() {
+            if self.queued.replace((frame, bytes)).is_some() {
                 self.dropped += 1;
             }
             return;
         }
         self.yield_payload();
-        match self.service.map(|s| s.phase) {
-            None | Some(Phase::AwaitAck(_)) => self.start_service(frame, now),
+        match self.service.as_ref().map(|s| s.phase) {
+            None | Some(Phase::AwaitAck(_)) => self.start_service(frame, bytes, now),
             // Supersede: the new request replaces the one still waiting for the medium.
             Some(Phase::Pending) => {
                 self.dropped += 1;
-                self.start_service(frame, now);
+                self.start_service(frame, bytes, now);
             }
             Some(Phase::OnAir) => {
-                if self.queued.replace(frame).is_some() {
+                if self.queued.replace((frame, bytes)).is_some() {
                     self.dropped += 1;
                 }
             }
@@ -376,8 +453,8 @@ impl Vehicle {
     }
 
     fn on_tx_ended(&mut self, now: SimTime) {
-        if let Some(frame) = self.queued.take() {
-            self.start_service(frame, now);
+        if let Some((frame, bytes)) = self.queued.take() {
+            self.start_service(frame, bytes, now);
             return;
         }
         let Some(s) = self.service.as_mut() else { return };
@@ -393,8 +470,8 @@ impl Vehicle {
     /// the next payload.
     fn on_payload_ended(&mut self, now: SimTime) {
         self.payload_tx = None;
-        if let Some(frame) = self.queued.take() {
-            self.start_service(frame, now);
+        if let Some((frame, bytes)) = self.queued.take() {
+            self.start_service(frame, bytes, now);
         } else if std::mem::take(&mut self.retx_due) {
             if let Some(s) = self.service.as_mut() {
                 s.phase = Phase::AwaitAck(now);
@@ -406,7 +483,7 @@ impl Vehicle {
     }
 
     fn on_ack_timeout(&mut self, _now: SimTime) {
-        let Some(s) = self.service else { return };
+        let Some(s) = self.service.clone() else { return };
         if s.acked {
             self.service = None;
             return;
@@ -421,8 +498,8 @@ impl Vehicle {
         let mut frame = s.frame;
         frame.attempt += 1;
         let cw = doubled_cw(s.cw, self.sc.cw.cw_max);
-        let req_id = self.submit(frame, cw);
-        self.service = Some(Service { frame, cw, req_id, phase: Phase::Pending, acked: false });
+        let req_id = self.submit(frame, s.bytes.clone(), cw);
+        self.service = Some(Service { frame, bytes: s.bytes, cw, req_id, phase: Phase::Pending, acked: false });
     }
 
     fn state(&self, now: SimTime) -> NodeState {
@@ -477,7 +554,9 @@ impl NodeMachine for Vehicle {
             // An external vehicle reported its first pose when it was applied.
             self.out.push_back(Uplink::Kinematics(self.kin));
         }
-        let offset = self.rng.random::<f64>() * interval(self.rate_hz).as_secs_f64();
+        // The first beacon (with CAMs: the first check) at a uniform phase.
+        let period = self.sc.cam.as_ref().map_or_else(|| interval(self.rate_hz), |r| r.check);
+        let offset = self.rng.random::<f64>() * period.as_secs_f64();
         self.next_gen = now + SimDuration::from_secs_f64(offset);
         self.next_state = now;
         self.next_rate_update = match (&self.policy, rate_clock(&self.policy, &self.sc)) {
@@ -513,7 +592,7 @@ impl NodeMachine for Vehicle {
                 }
             }
             Downlink::TxEnded { req_id, t } => {
-                if self.service.is_some_and(|s| s.req_id == req_id) {
+                if self.service.as_ref().is_some_and(|s| s.req_id == req_id) {
                     // Acts on the end's own instant, so a late delivery acts the same.
                     self.on_tx_ended(t);
                 } else if self.payload_tx.as_ref().is_some_and(|p| p.req_id == req_id) {
@@ -559,7 +638,10 @@ impl NodeMachine for Vehicle {
                 let old = self.rate_hz;
                 let new = self.policy.update(n, old);
                 let Some((every, rule)) = rate_clock(&self.policy, &self.sc) else { break };
-                if new != old {
+                if new != old && self.sc.cam.is_some() {
+                    // CAMs: the rate is T_GenCam_DCC, read at the next check.
+                    self.rate_hz = new;
+                } else if new != old {
                     self.rate_hz = new;
                     if let Some(sps) = self.sps.as_mut() {
                         // A new reservation interval: the next beacon reselects.
@@ -583,7 +665,11 @@ impl NodeMachine for Vehicle {
                 }
                 self.next_rate_update = Some(now + every);
             } else if self.next_gen <= now {
-                self.generate(now);
+                if self.sc.cam.is_some() {
+                    self.cam_check(now);
+                } else {
+                    self.generate(now);
+                }
             } else if self.ack_deadline().is_some_and(|t| t <= now) {
                 self.on_ack_timeout(now);
             } else if self.next_state <= now {
@@ -611,7 +697,7 @@ impl NodeMachine for Vehicle {
             // After a payload, or when payloads wait, the node acts at the end itself.
             _ if waiting
                 && (self.payload_tx.is_some()
-                    || self.service.is_some_and(|s| matches!(s.phase, Phase::Pending | Phase::OnAir))) =>
+                    || self.service.as_ref().is_some_and(|s| matches!(s.phase, Phase::Pending | Phase::OnAir))) =>
             {
                 TxEndReaction::Step
             }
