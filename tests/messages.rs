@@ -15,6 +15,11 @@ use std::time::Duration;
 
 const CAM_12: &str = "duration_s = 10.0\nseed = 4\n[vehicles]\ncount = 12\n[beacons]\nformat = \"cam\"\n";
 
+/// A DENM flooded from a vehicle and one from an RSU, on top of `CAM_12`.
+const EVENTS: &str =
+    "[[events]]\nt_s = 2.0\norigin = \"veh_3\"\nx_m = 30.0\nradius_m = 200.0\nvalidity_s = 3.0\nrepetition_ms = 500\n\
+                      [[events]]\nt_s = 4.5\norigin = \"rsu_1\"\nradius_m = 400.0\nrepetition_ms = 0\n";
+
 fn tshark(pcap: &Path, fields: &[&str]) -> Vec<Vec<String>> {
     let mut c = Command::new("tshark");
     c.arg("-r").arg(pcap).args(["-T", "fields", "-E", "separator=,", "-E", "occurrence=f"]);
@@ -28,8 +33,8 @@ fn tshark(pcap: &Path, fields: &[&str]) -> Vec<Vec<String>> {
     String::from_utf8(o.stdout).unwrap().lines().map(|l| l.split(',').map(str::to_string).collect()).collect()
 }
 
-fn cam_run(dir: &Path, extra: &[&str]) {
-    let cfg = common::write(dir, "cam12.toml", CAM_12);
+fn cam_run(dir: &Path, text: &str, extra: &[&str]) {
+    let cfg = common::write(dir, "cam12.toml", text);
     let out = Command::new(bin())
         .args(["run", "--transport", "direct", "--quiet", "--config", &cfg, "--out"])
         .arg(dir.join("out"))
@@ -73,7 +78,7 @@ fn at(track: &[(f64, f64, f64)], t: f64) -> (f64, f64) {
 #[test]
 fn tshark_reads_every_frame_of_a_12_vehicle_cam_run_and_the_cams_say_where_the_vehicles_were() {
     let d = tempfile::tempdir().unwrap();
-    cam_run(d.path(), &["--pcap-rx", d.path().join("rx").to_str().unwrap()]);
+    cam_run(d.path(), CAM_12, &["--pcap-rx", d.path().join("rx").to_str().unwrap()]);
     let out = d.path().join("out");
     let s = summary(&out);
     let frames = &s["frames"];
@@ -89,6 +94,8 @@ fn tshark_reads_every_frame_of_a_12_vehicle_cam_run_and_the_cams_say_where_the_v
             "cam.generationDeltaTime",
             "its.latitude",
             "its.longitude",
+            "geonw.src_pos.lat",
+            "geonw.src_pos.long",
         ],
     );
     // Every frame on air is in the capture, in time order.
@@ -103,6 +110,8 @@ fn tshark_reads_every_frame_of_a_12_vehicle_cam_run_and_the_cams_say_where_the_v
     assert!(beacons > 300, "{frames}");
     assert!(own.len() as u64 * 100 >= beacons * 99, "CAMs dissected: {} of {beacons} beacons", own.len());
     assert!(own.iter().all(|r| r[2] == "0x8947" && r[3] == "2001" && r[4] == "2"), "GN, BTP-B 2001, CAM");
+    // The GeoNetworking source position is the CAM's reference position.
+    assert!(own.iter().all(|r| r[7] == r[9] && r[8] == r[10]), "{:?}", own.iter().find(|r| r[7] != r[9]));
     // Relays carry the same CAM from an RSU's address.
     let relays = rows.iter().filter(|r| r[4] == "2" && r[5].parse::<u64>().is_ok_and(|id| r[1] != mac(id))).count();
     assert_eq!(relays as u64, frames["relays"].as_u64().unwrap());
@@ -188,12 +197,13 @@ fn ros2_equals_direct_with_cams_and_the_captures_are_identical_in_every_layout()
         return;
     }
     let d = tempfile::tempdir().unwrap();
-    cam_run(d.path(), &[]);
+    cam_run(d.path(), &format!("{CAM_12}{EVENTS}"), &[]);
+    assert!(summary(&d.path().join("out"))["frames"]["denms"].as_u64().unwrap() > 20, "the events flooded");
     let cfg = d.path().join("cam12.toml");
     let reference = d.path().join("out");
     let same = |dir: &Path, pcap: &Path, layout: &str| {
         assert_eq!(science(summary(dir)), science(summary(&reference)), "summary.json differs: {layout}");
-        for f in ["delay_cdf.csv", "prr_distance.csv", "nodes.csv", "timeseries.csv"] {
+        for f in ["delay_cdf.csv", "prr_distance.csv", "nodes.csv", "timeseries.csv", "denm_reach.csv"] {
             assert_eq!(std::fs::read(dir.join(f)).unwrap(), std::fs::read(reference.join(f)).unwrap(), "{f}: {layout}");
         }
         let (a, b) = (std::fs::read(pcap).unwrap(), std::fs::read(d.path().join("air.pcap")).unwrap());
@@ -220,4 +230,82 @@ fn ros2_equals_direct_with_cams_and_the_captures_are_identical_in_every_layout()
         assert!(o.status.success(), "node process failed: {}", stderr(&o));
     }
     same(&s, &sp, "a channel and two node processes");
+}
+
+/// A chain of static vehicles 300 m apart on one street, always in line of sight and
+/// without shadowing, at −5 dBm: a frame reaches 300 m and never 600 m, so a DENM
+/// goes one hop per vehicle.
+const CHAIN: &str = "duration_s = 4.0\nseed = 9\nrate_policy = \"fixed\"\n\
+    [area]\nradius_m = 1000.0\n[rsus]\ncount = 0\n\
+    [vehicles]\ncount = 6\nmobility = \"static\"\ntx_power_dbm = -5.0\n\
+    positions = [[-900.0, 0.0], [-600.0, 0.0], [-300.0, 0.0], [0.0, 0.0], [300.0, 0.0], [600.0, 0.0]]\n\
+    [rate_game]\ninitial_rate_hz = 2.0\n\
+    [propagation]\nlos_model = \"always-los\"\nlos_sigma_db = 0.0\nnlos_sigma_db = 0.0\n\
+    [[events]]\nt_s = 1.0\norigin = \"veh_0\"\nx_m = -900.0\nradius_m = 1000.0\nvalidity_s = 2.0\nrepetition_ms = 500\n\
+    [[events]]\nt_s = 3.0\norigin = \"veh_5\"\nx_m = 600.0\nradius_m = 350.0\nrepetition_ms = 0\n";
+
+#[test]
+fn a_denm_floods_a_static_chain_hop_by_hop_inside_its_area_and_the_reach_matches_the_captures() {
+    let d = tempfile::tempdir().unwrap();
+    cam_run(d.path(), CHAIN, &["--pcap-rx", d.path().join("rx").to_str().unwrap()]);
+    let out = d.path().join("out");
+    let s = summary(&out);
+    let ev = s["denm"].as_array().unwrap();
+    // Event 0 from veh_0: veh_1..3 (300, 600, 900 m) are inside, veh_4 and veh_5 not.
+    // Four copies (1.0, 1.5, 2.0, 2.5 s), each forwarded once by veh_1, veh_2, veh_3:
+    // veh_4 hears veh_3 but is outside, so it does not forward and veh_5 hears nothing.
+    assert_eq!(ev[0]["vehicles_in_area"], 3, "{}", ev[0]);
+    assert_eq!(ev[0]["reached"], 3);
+    assert_eq!((ev[0]["frames"].as_u64(), ev[0]["forwarded"].as_u64()), (Some(16), Some(12)), "{}", ev[0]);
+    assert_eq!(ev[0]["reached_within_100ms"], 1.0);
+    // Event 1 from veh_5: veh_4 (300 m) alone is inside; it forwards once, veh_3 hears it
+    // outside the area and stops it.
+    assert_eq!((ev[1]["vehicles_in_area"].as_u64(), ev[1]["reached"].as_u64()), (Some(1), Some(1)), "{}", ev[1]);
+    assert_eq!((ev[1]["frames"].as_u64(), ev[1]["forwarded"].as_u64()), (Some(2), Some(1)), "{}", ev[1]);
+    assert_eq!(s["frames"]["denms"], 18);
+    // The hand count, from what each receiver decoded (tshark on its capture): the first
+    // DENM of each event at each vehicle.
+    let first = |node: &str, station: &str| -> Option<f64> {
+        let rows = tshark(
+            &d.path().join("rx").join(format!("{node}.pcap")),
+            &["frame.time_epoch", "its.messageID", "its.stationID"],
+        );
+        rows.iter().find(|r| r[1] == "1" && r[2] == station).map(|r| r[0].parse().unwrap())
+    };
+    let reach = std::fs::read_to_string(out.join("denm_reach.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = reach.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let listed: Vec<(&str, &str)> = rows.iter().map(|r| (r[0], r[1])).collect();
+    assert_eq!(listed, [("0", "veh_1"), ("0", "veh_2"), ("0", "veh_3"), ("1", "veh_4")]);
+    let mut hops = Vec::new();
+    for r in &rows {
+        let station = if r[0] == "0" { "0" } else { "5" };
+        let want = first(r[1], station).unwrap_or_else(|| panic!("{} decoded no DENM of event {}", r[1], r[0]));
+        let got: f64 = r[2].parse().unwrap();
+        assert!((got - want).abs() < 1e-6, "{}: first DENM at {got} s, its capture says {want} s", r[1]);
+        let latency: f64 = r[3].parse().unwrap();
+        if r[0] == "0" {
+            hops.push(latency);
+        }
+    }
+    // One hop each: every hop takes at least a frame's airtime (0.2 ms at 6 Mbit/s).
+    assert!(hops.windows(2).all(|w| w[1] > w[0] + 2e-4), "{hops:?}");
+    assert!(hops[0] < 0.01, "{hops:?}");
+    // Outside the areas: veh_4 decoded event 0's DENM (from veh_3) and veh_5 none.
+    assert!(first("veh_4", "0").is_some() && first("veh_5", "0").is_none());
+}
+
+#[test]
+fn events_name_a_wrong_origin_and_their_ranges() {
+    let d = tempfile::tempdir().unwrap();
+    for (event, want) in [
+        ("origin = \"veh_99\"", "events[0].origin"),
+        ("origin = \"veh_1\"\nt_s = 99.0", "events[0].t_s"),
+        ("origin = \"veh_1\"\nradius_m = 0.0", "events[0].radius_m"),
+        ("origin = \"veh_1\"\nmax_hops = 0", "events[0].max_hops"),
+    ] {
+        let cfg = common::write(d.path(), "bad.toml", &format!("duration_s = 5.0\n[[events]]\n{event}\n"));
+        let o =
+            Command::new(bin()).args(["run", "--transport", "direct", "--quiet", "--config", &cfg]).output().unwrap();
+        assert!(!o.status.success() && stderr(&o).contains(want), "{event}: {}", stderr(&o));
+    }
 }

@@ -1,12 +1,13 @@
-# A frame as it goes on air: a vehicle beacon, an RSU relay of one, or an external
-# vehicle's application payload.
+# A frame as it goes on air: a vehicle beacon, an RSU relay of one, an external
+# vehicle's application payload, or a DENM of a scripted event.
 uint8 KIND_BEACON=0
 uint8 KIND_RELAY=1
 uint8 KIND_PAYLOAD=2
+uint8 KIND_DENM=3
 
 # Node id of the transmitter (vehicles 0..V-1, RSUs V..V+K-1).
 uint32 sender
-# KIND_BEACON, KIND_RELAY or KIND_PAYLOAD.
+# KIND_BEACON, KIND_RELAY, KIND_PAYLOAD or KIND_DENM.
 uint8 kind
 # Node id of the vehicle whose beacon this is.
 uint32 origin

@@ -175,6 +175,9 @@ pub struct Summary {
     pub lost_nodes: Vec<LostNode>,
     /// External vehicles: poses, staleness and payloads (empty without them).
     pub external: Vec<ExternalSummary>,
+    /// The reach of each scripted event's DENMs (left out without `[[events]]`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub denm: Vec<v2x_core::metrics::denm::EventSummary>,
     /// Wall-clock time of the run [s].
     pub wall_time_s: f64,
 }
@@ -263,6 +266,7 @@ impl Summary {
                 .zip(m.external())
                 .map(|(e, c)| ExternalSummary { id: e.id.clone(), pose_topic: e.pose_topic(), counts: *c })
                 .collect(),
+            denm: m.denm.iter().enumerate().map(|(i, e)| e.summary(i, sc)).collect(),
             wall_time_s: r.wall_time_s,
         }
     }
@@ -326,10 +330,28 @@ impl Summary {
             self.frames.beacons,
             self.frames.retransmissions,
             self.frames.relays,
-            if self.frames.payloads > 0 { format!(", {} payloads", self.frames.payloads) } else { String::new() },
+            if self.frames.payloads > 0 { format!(", {} payloads", self.frames.payloads) } else { String::new() }
+                + &if self.frames.denms > 0 { format!(", {} DENMs", self.frames.denms) } else { String::new() },
             self.frames.decoded,
             self.frames.collisions
         );
+        for e in &self.denm {
+            let pct = |x: Option<f64>| x.map_or_else(|| "-".to_string(), |x| format!("{:.0} %", 100.0 * x));
+            s += &format!(
+                "  DENM event {} ({}, t {} s): {} frames ({} forwarded); reached {} of {} vehicles within {} m: {} in 100 ms, {} in 300 ms, {} in 1 s\n",
+                e.event,
+                e.origin,
+                e.t_s,
+                e.frames,
+                e.forwarded,
+                e.reached,
+                e.vehicles_in_area,
+                e.radius_m,
+                pct(e.reached_within_100ms),
+                pct(e.reached_within_300ms),
+                pct(e.reached_within_1s)
+            );
+        }
         let opt = |x: Option<f64>, d: usize| x.map_or("-".to_string(), |v| format!("{v:.d$}"));
         s += &format!(
             "  PRR within {:.0} ms {}\n",
@@ -386,8 +408,9 @@ struct CdfRow {
 
 /// Every file a run may write into its output directory; one not written by this run
 /// is removed, so nothing of an earlier run is left beside the new outputs.
-pub const OUTPUT_FILES: [&str; 8] = [
+pub const OUTPUT_FILES: [&str; 9] = [
     "summary.json",
+    "denm_reach.csv",
     "delay_cdf.csv",
     "prr_distance.csv",
     "nodes.csv",
@@ -473,16 +496,24 @@ pub fn render(r: &RunResult) -> anyhow::Result<(Summary, Vec<OutputFile>)> {
     let sc = r.scenario.clone();
     let nodes = csv_bytes(r.metrics.node_rows(move |j| sc.node_name(j)))?;
     let (scenario, record) = v2x_record::inputs::render_files(&r.scenario, &r.inputs, r.end(), r.partial)?;
+    let mut files = Vec::new();
+    if !r.scenario.events.is_empty() {
+        let rows = r.metrics.denm.iter().enumerate().flat_map(|(i, e)| e.rows(i, &r.scenario));
+        files.push(("denm_reach.csv", csv_bytes(rows)?));
+    }
     Ok((
         summary,
-        vec![
-            ("delay_cdf.csv", cdf),
-            ("prr_distance.csv", prr),
-            ("nodes.csv", nodes),
-            (v2x_record::inputs::SCENARIO_FILE, scenario.into_bytes()),
-            (v2x_record::inputs::RECORD_FILE, record.into_bytes()),
-            ("summary.json", json.into_bytes()),
-        ],
+        files
+            .into_iter()
+            .chain([
+                ("delay_cdf.csv", cdf),
+                ("prr_distance.csv", prr),
+                ("nodes.csv", nodes),
+                (v2x_record::inputs::SCENARIO_FILE, scenario.into_bytes()),
+                (v2x_record::inputs::RECORD_FILE, record.into_bytes()),
+                ("summary.json", json.into_bytes()),
+            ])
+            .collect(),
     ))
 }
 

@@ -46,6 +46,10 @@ pub enum FrameKind {
     /// An application payload of an external vehicle's stack (`/v2x/<id>/tx`), sent
     /// once, not relayed, not a beacon (it does not count in the BLR).
     Payload,
+    /// A DENM of a scripted event (`[[events]]`) in a GeoBroadcast, from its originator
+    /// or a forwarder: `msg_id` is the event index times 65 536 plus the originator's
+    /// GeoNetworking sequence number, `attempt` the hops it has taken. Not a beacon.
+    Denm,
 }
 
 /// Application payload bytes, shared (not copied) between the machines.
@@ -377,9 +381,26 @@ pub enum Reactivity {
     BeaconsOnly,
     /// Any decoded frame.
     Any,
+    /// Only DENMs (a vehicle of a scenario with events: it forwards them at once).
+    Denms,
+    /// Vehicle beacons and DENMs (an idle relaying RSU of a scenario with events).
+    BeaconsAndDenms,
+    /// Relay frames and DENMs (an RSU with a relay pending, in a scenario with events).
+    RelaysAndDenms,
 }
 
 impl Reactivity {
+    /// The same, also reacting to DENMs (a node of a scenario with events forwards them
+    /// at once).
+    pub fn with_denms(self) -> Reactivity {
+        match self {
+            Reactivity::None | Reactivity::Denms => Reactivity::Denms,
+            Reactivity::RelaysOnly | Reactivity::RelaysAndDenms => Reactivity::RelaysAndDenms,
+            Reactivity::BeaconsOnly | Reactivity::BeaconsAndDenms => Reactivity::BeaconsAndDenms,
+            Reactivity::Any => Reactivity::Any,
+        }
+    }
+
     /// Whether a decoded frame of this kind needs the node's answer at once.
     pub fn reacts_to(self, kind: FrameKind) -> bool {
         match self {
@@ -387,6 +408,9 @@ impl Reactivity {
             Reactivity::RelaysOnly => kind == FrameKind::Relay,
             Reactivity::BeaconsOnly => kind == FrameKind::Beacon,
             Reactivity::Any => true,
+            Reactivity::Denms => kind == FrameKind::Denm,
+            Reactivity::BeaconsAndDenms => matches!(kind, FrameKind::Beacon | FrameKind::Denm),
+            Reactivity::RelaysAndDenms => matches!(kind, FrameKind::Relay | FrameKind::Denm),
         }
     }
 }

@@ -157,6 +157,40 @@ pub struct Scenario {
     pub cam: Option<CamRules>,
     /// The area's centre on the Earth (CAM positions, captures).
     pub geo: v2x_etsi::geo::GeoOrigin,
+    /// Scripted events (`[[events]]`), announced by DENMs; their index is the event id.
+    pub events: Vec<DenmEvent>,
+}
+
+/// A scripted event: who detects it, when, where, and how its DENMs go out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DenmEvent {
+    /// Detection instant: the first DENM.
+    pub t: SimTime,
+    /// Event position x [m].
+    pub x_m: f64,
+    /// Event position y [m].
+    pub y_m: f64,
+    /// The originating node.
+    pub origin: NodeId,
+    /// ETSI cause code.
+    pub cause_code: u8,
+    /// ETSI sub-cause code.
+    pub sub_cause_code: u8,
+    /// Destination area: the circle of this radius around the event [m].
+    pub radius_m: f64,
+    /// Validity: repetitions stop at `t + validity`.
+    pub validity: SimDuration,
+    /// Repetition interval (None: once).
+    pub repetition: Option<SimDuration>,
+    /// GeoNetworking hop limit [hops].
+    pub max_hops: u8,
+}
+
+impl DenmEvent {
+    /// Whether (`x_m`, `y_m`) [m] lies in the destination area.
+    pub fn covers(&self, x_m: f64, y_m: f64) -> bool {
+        (x_m - self.x_m).hypot(y_m - self.y_m) <= self.radius_m
+    }
 }
 
 /// The CAM generation rules of a scenario (EN 302 637-2 § 6.1.3), in simulated time.
@@ -303,6 +337,24 @@ impl Scenario {
             noise_figure_db: c.phy.noise_figure_db,
             cam: (c.beacons.format == BeaconFormat::Cam).then(|| CamRules::new(&c.beacons.cam)),
             geo: v2x_etsi::geo::GeoOrigin::new(c.geo.origin_lat_deg, c.geo.origin_lon_deg),
+            events: {
+                let names = c.node_names();
+                c.events
+                    .iter()
+                    .map(|e| DenmEvent {
+                        t: SimTime::from_secs_f64(e.t_s),
+                        x_m: e.x_m,
+                        y_m: e.y_m,
+                        origin: names.iter().position(|n| *n == e.origin).unwrap_or(0) as NodeId,
+                        cause_code: e.cause_code,
+                        sub_cause_code: e.sub_cause_code,
+                        radius_m: e.radius_m,
+                        validity: SimDuration::from_secs_f64(e.validity_s),
+                        repetition: (e.repetition_ms > 0).then(|| SimDuration::from_millis(u64::from(e.repetition_ms))),
+                        max_hops: e.max_hops,
+                    })
+                    .collect()
+            },
         })
     }
 

@@ -59,7 +59,7 @@ pub struct CamFields {
     pub low_frequency: Option<Vec<PathPoint>>,
 }
 
-fn reference_position(geo: &GeoOrigin, x_m: f64, y_m: f64) -> cdd::ReferencePosition {
+pub(crate) fn reference_position(geo: &GeoOrigin, x_m: f64, y_m: f64) -> cdd::ReferencePosition {
     let (lat, lon) = geo.to_wgs84(x_m, y_m);
     // The emulator knows the position exactly: 1 cm semi-axes (the finest), no altitude.
     cdd::ReferencePosition::new(

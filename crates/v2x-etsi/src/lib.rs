@@ -11,6 +11,7 @@
 
 pub mod air;
 pub mod cam;
+pub mod denm;
 pub mod geo;
 pub mod gn;
 

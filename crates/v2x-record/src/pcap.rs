@@ -92,6 +92,7 @@ fn tx_key(sender: NodeId, f: &Frame) -> TxKey {
         FrameKind::Beacon => 0,
         FrameKind::Relay => 1,
         FrameKind::Payload => 2,
+        FrameKind::Denm => 3,
     };
     (sender, kind, f.origin, f.msg_id, f.attempt, f.gen_time.as_nanos())
 }
@@ -131,6 +132,7 @@ fn fixed_record(f: &Frame) -> Vec<u8> {
         FrameKind::Beacon => 0,
         FrameKind::Relay => 1,
         FrameKind::Payload => 2,
+        FrameKind::Denm => 3,
     });
     for v in [f.x_m, f.y_m, f.speed_mps, f.heading_rad] {
         b.extend_from_slice(&v.to_be_bytes());
@@ -142,6 +144,8 @@ fn fixed_record(f: &Frame) -> Vec<u8> {
 /// The ethertype, 802.11 user priority and body of a frame.
 fn body(f: &Frame, payload: Option<&Payload>) -> (u16, u8, Vec<u8>) {
     match payload {
+        // A DENM: traffic class 1, user priority 5 (video).
+        Some(p) if f.kind == FrameKind::Denm => (air::ETHERTYPE_GN, 5, p.to_vec()),
         // A CAM (traffic class 2: best effort) or a GeoNetworking payload.
         Some(p) if f.kind != FrameKind::Payload => (air::ETHERTYPE_GN, 0, p.to_vec()),
         Some(p) if looks_like_gn(p) => (air::ETHERTYPE_GN, 0, p.to_vec()),

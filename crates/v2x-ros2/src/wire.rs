@@ -86,6 +86,9 @@ pub fn reactivity(code: u8) -> Reactivity {
         0 => Reactivity::None,
         1 => Reactivity::RelaysOnly,
         3 => Reactivity::BeaconsOnly,
+        4 => Reactivity::Denms,
+        5 => Reactivity::BeaconsAndDenms,
+        6 => Reactivity::RelaysAndDenms,
         _ => Reactivity::Any,
     }
 }
@@ -97,6 +100,9 @@ pub fn reactivity_code(r: Reactivity) -> u8 {
         Reactivity::RelaysOnly => 1,
         Reactivity::Any => 2,
         Reactivity::BeaconsOnly => 3,
+        Reactivity::Denms => 4,
+        Reactivity::BeaconsAndDenms => 5,
+        Reactivity::RelaysAndDenms => 6,
     }
 }
 

@@ -27,7 +27,8 @@ use v2x_core::time::SimDuration;
 /// `baseline-rate-matched`, which needs `adaptive` in the grid), each mechanism switched off in turn, the adaptive MAC with ETSI DCC (reactive or
 /// adaptive) setting the beacon rate instead of the game, LTE-V2X mode 4 (`cv2x-sps`), and each revised model decision put back to
 /// the first version's (one at a time, and all four: `first-version`), plus the
-/// correlated channel.
+/// correlated channel; and the adaptive MAC and the baseline with ETSI CAMs as beacons
+/// (`cam`, `baseline-cam`: `beacons.format = "cam"`, docs/messages.md).
 pub const VARIANTS: &[&str] = &[
     "adaptive",
     "baseline",
@@ -46,6 +47,8 @@ pub const VARIANTS: &[&str] = &[
     "aligned-game",
     "first-version",
     "correlated-channel",
+    "cam",
+    "baseline-cam",
 ];
 
 /// A sweep file.
@@ -247,18 +250,19 @@ pub fn apply_variant(c: &mut Config, variant: &str) {
             aligned(c);
         }
         "correlated-channel" => c.propagation.shadowing = Shadowing::Correlated,
+        "cam" | "baseline-cam" => c.beacons.format = v2x_core::config::BeaconFormat::Cam,
         _ => {}
     }
     c.rate_policy = match variant {
         "dcc-reactive" => Some(RatePolicyName::DccReactive),
         "dcc-adaptive" => Some(RatePolicyName::DccAdaptive),
         // A fixed rate, whatever the base scenario's policy.
-        "baseline" | "baseline-rate-matched" | "no-rate-game" | "cv2x-sps" => None,
+        "baseline" | "baseline-rate-matched" | "baseline-cam" | "no-rate-game" | "cv2x-sps" => None,
         // Every other variant keeps the base scenario's policy.
         _ => c.rate_policy,
     };
     c.mechanisms = match variant {
-        "baseline" | "baseline-rate-matched" => {
+        "baseline" | "baseline-rate-matched" | "baseline-cam" => {
             c.mac.cw_min_base = 15;
             c.rate_game.initial_rate_hz = 10.0;
             Mechanisms::NONE

@@ -25,6 +25,9 @@ impl ChannelEngine {
                 self.positions_at = None;
             }
             Uplink::Tx(req) => {
+                if req.frame.kind == FrameKind::Denm && req.frame.origin == from && req.frame.attempt == 0 {
+                    self.denm_detected((req.frame.msg_id >> 16) as usize, from, now);
+                }
                 let radio = &mut self.radios[from as usize];
                 if radio.pending.take().is_some() {
                     self.stats.replaced_requests += 1;
@@ -114,7 +117,11 @@ impl ChannelEngine {
                 if req.frame.sender != from {
                     return bad("frame.sender", req.frame.sender.to_string(), "the sending node's id");
                 }
-                if req.frame.origin >= self.sc.vehicles {
+                if req.frame.kind == FrameKind::Denm {
+                    if req.frame.origin >= self.sc.nodes() {
+                        return bad("frame.origin", req.frame.origin.to_string(), "a node id");
+                    }
+                } else if req.frame.origin >= self.sc.vehicles {
                     return bad("frame.origin", req.frame.origin.to_string(), "a vehicle id");
                 }
                 if req.aifs.as_nanos() > 1_000_000_000 {
@@ -124,9 +131,17 @@ impl ChannelEngine {
                     return bad("frame.air_bytes", req.frame.air_bytes.to_string(), "[1, 65535] bytes");
                 }
                 let payload_frame = req.frame.kind == FrameKind::Payload;
-                // Payloads carry their bytes; beacons and relays theirs with CAMs only.
+                let denm = req.frame.kind == FrameKind::Denm;
+                if denm && (req.frame.msg_id >> 16) as usize >= self.sc.events.len() {
+                    return bad(
+                        "frame.msg_id",
+                        req.frame.msg_id.to_string(),
+                        "a DENM of a scripted event: event index (< the number of [[events]]) times 65536 plus a sequence number",
+                    );
+                }
+                // Payloads and DENMs carry their bytes; beacons and relays theirs with CAMs only.
                 let cams = self.sc.cam.is_some();
-                if (payload_frame || cams) != req.payload.is_some() {
+                if (payload_frame || denm || cams) != req.payload.is_some() {
                     return bad(
                         "payload",
                         format!("{:?}", req.payload.as_ref().map(|p| p.len())),
@@ -137,7 +152,7 @@ impl ChannelEngine {
                         },
                     );
                 }
-                if let Some(p) = req.payload.as_ref().filter(|_| cams && !payload_frame) {
+                if let Some(p) = req.payload.as_ref().filter(|_| (cams || denm) && !payload_frame) {
                     if p.len() as u32 + v2x_etsi::air::MAC_OVERHEAD_BYTES != req.frame.air_bytes {
                         return bad(
                             "frame.air_bytes",
@@ -197,6 +212,23 @@ impl ChannelEngine {
             Uplink::CancelTx { .. } | Uplink::State(_) => {}
         }
         Ok(())
+    }
+
+    /// The first DENM of event `e`, from its origin at `now`: the vehicles inside the
+    /// area now are the ones its reach is measured on.
+    fn denm_detected(&mut self, e: usize, origin: NodeId, now: SimTime) {
+        let sc = Arc::clone(&self.sc);
+        let Some(ev) = sc.events.get(e) else { return };
+        if self.metrics.denm[e].t0.is_some() || ev.origin != origin {
+            return;
+        }
+        self.ensure_positions(now);
+        let inside = (0..sc.vehicles)
+            .filter(|&j| j != origin && !self.down[j as usize])
+            .filter(|&j| ev.covers(self.positions[j as usize].0, self.positions[j as usize].1));
+        let r = &mut self.metrics.denm[e];
+        r.t0 = Some(now);
+        r.first_rx = inside.map(|j| (j, None)).collect();
     }
 
     /// Mark a node down at the current instant (its process was lost): a request it

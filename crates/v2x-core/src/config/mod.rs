@@ -12,6 +12,7 @@
 mod area;
 mod beacons;
 mod error;
+mod events;
 mod mac;
 mod mechanisms;
 mod metrics;
@@ -26,6 +27,7 @@ mod vehicles;
 pub use area::AreaConfig;
 pub use beacons::{BeaconFormat, BeaconsConfig, CamConfig, GeoConfig};
 pub use error::{toml_error, ConfigError};
+pub use events::EventConfig;
 pub use mac::{MacConfig, MacKind, SpsConfig};
 pub use mechanisms::Mechanisms;
 pub use metrics::MetricsConfig;
@@ -91,6 +93,9 @@ pub struct Config {
     /// Where the area lies on the Earth (for CAM positions and captures).
     #[serde(skip_serializing_if = "GeoConfig::is_default")]
     pub geo: GeoConfig,
+    /// Scripted events, each announced by DENMs.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<EventConfig>,
 }
 
 impl Default for Config {
@@ -115,6 +120,7 @@ impl Default for Config {
             external: ExternalConfig::default(),
             beacons: BeaconsConfig::default(),
             geo: GeoConfig::default(),
+            events: Vec::new(),
         }
     }
 }
@@ -176,6 +182,17 @@ impl Config {
         None
     }
 
+    /// Every node's name, in node-id order: `veh_<i>`, the external vehicles' ids,
+    /// `rsu_<k>`.
+    pub fn node_names(&self) -> Vec<String> {
+        let v = self.vehicles.count;
+        (0..v)
+            .map(|i| format!("veh_{i}"))
+            .chain(self.vehicles.external.iter().map(|e| e.id.clone()))
+            .chain((0..self.rsus.count).map(|k| format!("rsu_{k}")))
+            .collect()
+    }
+
     /// The vehicles' beacon-rate policy: `rate_policy`, else the game, or a fixed rate
     /// with `mechanisms.rate_game = false`.
     pub fn rate_policy(&self) -> RatePolicyName {
@@ -225,6 +242,19 @@ impl Config {
         self.beacons.validate()?;
         self.geo.validate()?;
         beacons::check_format_with_sps(self.beacons.format, self.mac.kind == MacKind::Cv2xSps)?;
+        if !self.events.is_empty() {
+            if self.mac.kind == MacKind::Cv2xSps {
+                return Err(range_err(
+                    "events",
+                    format!("{} events", self.events.len()),
+                    "DENMs use CSMA access: with mac.kind = \"cv2x-sps\" there are no events",
+                ));
+            }
+            let names = self.node_names();
+            for (i, e) in self.events.iter().enumerate() {
+                e.validate(i, self.duration_s, self.area.radius_m, &names)?;
+            }
+        }
         let nodes = self.vehicles.count + self.rsus.count;
         if self.propagation.shadowing == Shadowing::Correlated && nodes > MAX_CORRELATED_NODES {
             return Err(range_err(

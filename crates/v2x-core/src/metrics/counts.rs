@@ -78,6 +78,15 @@ pub struct FrameCounts {
     pub relays: u64,
     /// Application payloads of external vehicles (not beacons: outside the BLR).
     pub payloads: u64,
+    /// DENMs of scripted events, forwarded copies included (not beacons; left out of
+    /// `summary.json` when there are none).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub denms: u64,
+}
+
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+fn is_zero(n: &u64) -> bool {
+    *n == 0
 }
 
 /// What one external vehicle's stack did in a run, from the inputs applied.

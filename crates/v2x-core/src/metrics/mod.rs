@@ -19,6 +19,7 @@
 //! histograms in [`histogram`].
 
 mod counts;
+pub mod denm;
 mod histogram;
 mod report;
 
@@ -191,6 +192,8 @@ pub struct Metrics {
     emulated: u32,
     stale_after: SimDuration,
     external: Vec<ExternalCounts>,
+    /// The reach of each scripted event's DENMs.
+    pub denm: Vec<denm::EventReach>,
 }
 
 /// Bins of the peak age of information by distance: the last takes every farther
@@ -266,6 +269,7 @@ impl Metrics {
             emulated: sc.emulated,
             stale_after: sc.external.stale_after,
             external: vec![ExternalCounts::default(); (sc.vehicles - sc.emulated) as usize],
+            denm: vec![denm::EventReach::default(); sc.events.len()],
         }
     }
 
@@ -411,6 +415,13 @@ impl Metrics {
                     e.payloads_sent += 1;
                 }
             }
+            (FrameKind::Denm, hops) => {
+                self.frames.denms += 1;
+                if let Some(r) = self.denm.get_mut((f.msg_id >> 16) as usize) {
+                    r.sent += 1;
+                    r.forwarded += u64::from(hops > 0);
+                }
+            }
         }
         if f.kind == FrameKind::Beacon && tx < self.vehicles {
             self.cw_sum += u64::from(cw);
@@ -439,7 +450,10 @@ impl Metrics {
     ) {
         let v = self.vehicles;
         let emulated = self.emulated;
-        let payload = f.kind == FrameKind::Payload;
+        // Payloads and DENMs are not beacons: they settle no pair and refresh no link.
+        let payload = matches!(f.kind, FrameKind::Payload | FrameKind::Denm);
+        let app_payload = f.kind == FrameKind::Payload;
+        let reach = (f.kind == FrameKind::Denm).then_some((f.msg_id >> 16) as usize);
         let prr_counted = f.kind == FrameKind::Beacon && tx < v && start >= self.warmup;
         let Metrics {
             receptions,
@@ -479,7 +493,12 @@ impl Metrics {
                 RxOutcome::SinrCollision | RxOutcome::ReceiverBusy => frames.collisions += 1,
                 _ => {}
             }
-            payload_receptions += u64::from(payload && decoded);
+            payload_receptions += u64::from(app_payload && decoded);
+            if let Some(r) = reach.and_then(|e| self.denm.get_mut(e)).filter(|_| decoded) {
+                if let Some(first @ None) = r.first_rx.get_mut(&(j as NodeId)) {
+                    *first = Some(t);
+                }
+            }
             if j >= v as usize {
                 continue;
             }

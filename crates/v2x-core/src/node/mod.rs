@@ -4,6 +4,7 @@
 //! outputs are [`Uplink`]s; each machine reports when it next needs to run.
 
 pub mod cam;
+pub mod denm;
 mod rsu;
 mod vehicle;
 

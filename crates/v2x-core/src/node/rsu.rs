@@ -4,6 +4,7 @@
 
 use crate::mac::csma::DensityEstimator;
 use crate::mobility::Kinematics;
+use crate::node::denm::{DenmAgent, Here};
 use crate::protocol::{
     Downlink, Frame, FrameKind, NodeId, NodeMachine, NodeState, Payload, Reactivity, Ready, TxEndReaction, TxRequest,
     Uplink,
@@ -46,6 +47,10 @@ pub struct Rsu {
     next_req: u64,
     dropped: u32,
     out: VecDeque<Uplink>,
+    /// DENM origination and forwarding (a scenario with events).
+    denm: Option<Box<DenmAgent>>,
+    /// DENMs decoded this instant to forward (queued at the step).
+    denm_out: Vec<(Frame, Payload)>,
 }
 
 impl Rsu {
@@ -69,6 +74,8 @@ impl Rsu {
             next_req: 0,
             dropped: 0,
             out: VecDeque::new(),
+            denm: DenmAgent::new(id, &sc).map(Box::new),
+            denm_out: Vec::new(),
             sc,
         }
     }
@@ -86,7 +93,21 @@ impl Rsu {
     /// Whether a relay of this beacon is queued or handed to the channel.
     fn relay_waiting(&self, key: (NodeId, u32)) -> bool {
         self.pending.is_some_and(|(_, k)| k == key)
-            || self.queue.iter().any(|q| (q.frame.origin, q.frame.msg_id) == key)
+            || self.queue.iter().any(|q| q.frame.kind == FrameKind::Relay && (q.frame.origin, q.frame.msg_id) == key)
+    }
+
+    /// DENMs due at `now`, and those to forward, go into the queue.
+    fn queue_denms(&mut self, now: SimTime) {
+        let Some(a) = self.denm.as_mut() else { return };
+        if a.next_event().is_some_and(|t| t <= now) {
+            let here = Here { x_m: self.kin.x_m, y_m: self.kin.y_m, speed_mps: 0.0, heading_rad: 0.0 };
+            for (frame, bytes) in a.originate(&self.sc, now, here) {
+                self.queue.push_back(QueuedRelay { frame, bytes: Some(bytes), enqueued: now });
+            }
+        }
+        for (frame, bytes) in self.denm_out.drain(..) {
+            self.queue.push_back(QueuedRelay { frame, bytes: Some(bytes), enqueued: now });
+        }
     }
 
     fn try_submit(&mut self, now: SimTime) {
@@ -112,7 +133,13 @@ impl Rsu {
                 payload: q.bytes,
                 sps: None,
             }));
-            self.pending = Some((req_id, (q.frame.origin, q.frame.msg_id)));
+            // A DENM is never a duplicate of a relay: its key matches none.
+            let key = if q.frame.kind == FrameKind::Denm {
+                (NodeId::MAX, q.frame.msg_id)
+            } else {
+                (q.frame.origin, q.frame.msg_id)
+            };
+            self.pending = Some((req_id, key));
             return;
         }
     }
@@ -150,6 +177,9 @@ impl NodeMachine for Rsu {
             Downlink::Cbr { .. } | Downlink::Sensed(_) => {}
             Downlink::Rx(ref rx) => {
                 self.density.observe(rx.frame.sender, rx.t);
+                if let Some(fwd) = self.denm.as_mut().and_then(|a| a.on_rx(&self.sc, rx, self.kin.x_m, self.kin.y_m)) {
+                    self.denm_out.push(fwd);
+                }
                 if !self.sc.mech.rsu_relaying {
                     return;
                 }
@@ -179,13 +209,15 @@ impl NodeMachine for Rsu {
                             self.queue.push_back(QueuedRelay { frame, bytes: rx.payload.clone(), enqueued: rx.t });
                         }
                     }
-                    FrameKind::Payload => {}
+                    FrameKind::Payload | FrameKind::Denm => {}
                     FrameKind::Relay => {
                         let e = self.seen.entry(key).or_insert((f.gen_time, f.attempt));
                         e.1 = e.1.max(f.attempt);
                         if self.sc.suppress_duplicates {
                             let before = self.queue.len();
-                            self.queue.retain(|q| (q.frame.origin, q.frame.msg_id) != key);
+                            self.queue.retain(|q| {
+                                q.frame.kind != FrameKind::Relay || (q.frame.origin, q.frame.msg_id) != key
+                            });
                             self.dropped += (before - self.queue.len()) as u32;
                             if self.pending.is_some_and(|(_, k)| k == key) {
                                 self.cancel_pending = true;
@@ -204,6 +236,7 @@ impl NodeMachine for Rsu {
                 self.dropped += 1;
             }
         }
+        self.queue_denms(now);
         loop {
             if self.next_power_update.is_some_and(|t| t <= now) {
                 self.power_dbm = self.sc.power_game.choose(self.queue_len(), self.power_dbm);
@@ -258,6 +291,12 @@ impl NodeMachine for Rsu {
         // meanwhile (they were batched while it was busy): then it must relay them.
         let on_tx_end = if self.queue.is_empty() { TxEndReaction::StepIfDeliveries } else { TxEndReaction::Step };
         let reactive_after_tx_end = if self.sc.mech.rsu_relaying { Reactivity::BeaconsOnly } else { Reactivity::None };
-        Ready { next_event: None, next_passive: Some(passive), reactive, on_tx_end, reactive_after_tx_end }
+        // With events: DENMs to forward need an answer at once, and an origination is
+        // an active timer.
+        let (reactive, reactive_after_tx_end, next_event) = match &self.denm {
+            Some(a) => (reactive.with_denms(), reactive_after_tx_end.with_denms(), a.next_event()),
+            None => (reactive, reactive_after_tx_end, None),
+        };
+        Ready { next_event, next_passive: Some(passive), reactive, on_tx_end, reactive_after_tx_end }
     }
 }

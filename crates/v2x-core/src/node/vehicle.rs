@@ -8,6 +8,7 @@ use crate::mac::csma::{doubled_cw, DensityEstimator};
 use crate::mac::sps::SpsMac;
 use crate::mobility::{Kinematics, Manhattan};
 use crate::node::cam::{CamGenerator, CamMotion};
+use crate::node::denm::{DenmAgent, Here};
 use crate::policy::dcc::{Limeric, ReactiveDcc};
 use crate::policy::RatePolicy;
 use crate::protocol::{
@@ -102,6 +103,10 @@ pub struct Vehicle {
     /// CAM beacons (`beacons.format = "cam"`): the generation rules' state and the
     /// heading last seen in motion (a standing vehicle keeps it).
     cam: Option<Box<(CamGenerator, f64)>>,
+    /// DENM origination and forwarding (a scenario with events).
+    denm: Option<Box<DenmAgent>>,
+    /// DENMs decoded this instant to forward (queued at the step).
+    denm_out: Vec<(Frame, Payload)>,
 }
 
 /// The rate policy of the scenario's vehicles.
@@ -187,6 +192,8 @@ impl Vehicle {
             sps: sc.sps.as_ref().map(|c| Box::new(SpsMac::new(c, sc.beacon_bytes, rate_hz))),
             sps_pending: None,
             cam: sc.cam.as_ref().map(|r| Box::new((CamGenerator::new(r), kin.heading_rad()))),
+            denm: DenmAgent::new(id, &sc).map(Box::new),
+            denm_out: Vec::new(),
             sc,
         }
     }
@@ -607,6 +614,12 @@ impl NodeMachine for Vehicle {
             }
             Downlink::Rx(ref rx) => {
                 self.density.observe(rx.frame.sender, rx.t);
+                if let Some(a) = self.denm.as_mut() {
+                    let (x, y) = self.kin.position_at(rx.t);
+                    if let Some(fwd) = a.on_rx(&self.sc, rx, x, y) {
+                        self.denm_out.push(fwd);
+                    }
+                }
                 let f = &rx.frame;
                 if f.kind == FrameKind::Relay && f.origin == self.id {
                     if let Some(s) = self.service.as_mut().filter(|s| s.frame.msg_id == f.msg_id) {
@@ -621,7 +634,13 @@ impl NodeMachine for Vehicle {
     }
 
     fn handle_step(&mut self, now: SimTime) {
-        // Timers due now, in a fixed order on ties: motion, rate game, beacon, ACK, state.
+        if !self.denm_out.is_empty() {
+            // DENMs decoded this instant go out as soon as the radio is free.
+            self.payloads.extend(std::mem::take(&mut self.denm_out));
+            self.try_send_payload(now);
+        }
+        // Timers due now, in a fixed order on ties: motion, rate game, beacon, ACK,
+        // DENM, state.
         loop {
             if self.motion_event().is_some_and(|t| t <= now) {
                 match &mut self.motion {
@@ -672,6 +691,14 @@ impl NodeMachine for Vehicle {
                 }
             } else if self.ack_deadline().is_some_and(|t| t <= now) {
                 self.on_ack_timeout(now);
+            } else if self.denm.as_ref().and_then(|a| a.next_event()).is_some_and(|t| t <= now) {
+                let (x_m, y_m) = self.kin.position_at(now);
+                let here = Here { x_m, y_m, speed_mps: self.kin.speed_mps(), heading_rad: self.kin.heading_rad() };
+                let sc = Arc::clone(&self.sc);
+                if let Some(a) = self.denm.as_mut() {
+                    self.payloads.extend(a.originate(&sc, now, here));
+                }
+                self.try_send_payload(now);
             } else if self.next_state <= now {
                 let s = self.state(now);
                 self.out.push_back(Uplink::State(s));
@@ -688,7 +715,8 @@ impl NodeMachine for Vehicle {
 
     fn ready(&self) -> Ready {
         let mut next = self.next_gen;
-        for t in [self.motion_event(), self.next_rate_update, self.ack_deadline()].into_iter().flatten() {
+        let denm = self.denm.as_ref().and_then(|a| a.next_event());
+        for t in [self.motion_event(), self.next_rate_update, self.ack_deadline(), denm].into_iter().flatten() {
             next = next.min(t);
         }
         let waiting =
@@ -716,9 +744,10 @@ impl NodeMachine for Vehicle {
         Ready {
             next_event: Some(next),
             next_passive: Some(self.next_state),
-            reactive: Reactivity::None,
+            // With events, a DENM to forward needs an answer at once.
+            reactive: if self.denm.is_some() { Reactivity::Denms } else { Reactivity::None },
             on_tx_end,
-            reactive_after_tx_end: Reactivity::None,
+            reactive_after_tx_end: if self.denm.is_some() { Reactivity::Denms } else { Reactivity::None },
         }
     }
 }
