@@ -480,7 +480,12 @@ fn our_type_hashes_are_rosidls() {
     let Some(st) = stack() else { return };
     let mut checked = 0;
     for spec in v2x_msgs::all_specs() {
-        let share = if spec.package == "v2x_msgs" { st.1.join("install/v2x_msgs/share") } else { st.0.join("share") };
+        // Ours (v2x_msgs, and udp_msgs built from msg/udp_msgs) from colcon's workspace.
+        let share = if matches!(spec.package, "v2x_msgs" | "udp_msgs") {
+            st.1.join(format!("install/{}/share", spec.package))
+        } else {
+            st.0.join("share")
+        };
         let path = share.join(spec.package).join("msg").join(format!("{}.json", spec.name));
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let j: serde_json::Value = serde_json::from_str(&text).unwrap();
@@ -497,4 +502,93 @@ fn our_type_hashes_are_rosidls() {
         checked += 1;
     }
     assert!(checked >= 28, "{checked} types checked");
+}
+
+/// The `udp_msgs` interface etsi_its_messages' conversion node plugs into: one rclpy
+/// stack sends a DENM (BTP header and UPER, as `udp_msgs/UdpPacket`) from external
+/// vehicle `ego_a`; the channel decodes it at `ego_b`, whose stack receives the same
+/// bytes on `/v2x/ego_b/udp/rx`. The packet is on air in a GeoNetworking single-hop
+/// broadcast, and the run replays exactly.
+#[test]
+fn an_etsi_stack_sends_a_denm_over_udp_msgs_and_another_receives_the_same_bytes() {
+    if !inside_lo_netns("an_etsi_stack_sends_a_denm_over_udp_msgs_and_another_receives_the_same_bytes") {
+        return;
+    }
+    let Some(st) = stack() else { return };
+    let d = tempfile::tempdir().unwrap();
+    let cfg = d.path().join("udp.toml");
+    std::fs::write(
+        &cfg,
+        "seed = 3\nduration_s = 6.0\n[vehicles]\ncount = 2\n[rsus]\ncount = 0\n\
+         [[vehicles.external]]\nid = \"ego_a\"\n[[vehicles.external]]\nid = \"ego_b\"\n\
+         [external]\nfirst_pose_timeout_s = 30.0\n",
+    )
+    .unwrap();
+    // A DENM (EN 302 637-3 v1.3.1) of station 2, cause 94, after its BTP-B header.
+    let geo = v2x_etsi::geo::GeoOrigin::new(43.6163, 7.0663);
+    let denm = v2x_etsi::denm::encode_denm(
+        &geo,
+        &v2x_etsi::denm::DenmFields {
+            station_id: 2,
+            rsu: false,
+            sequence_number: 7,
+            detection_ms: 1000,
+            reference_ms: 1000,
+            x_m: 0.0,
+            y_m: 0.0,
+            validity_s: 10,
+            transmission_interval_ms: None,
+            cause_code: 94,
+            sub_cause_code: 0,
+        },
+    )
+    .unwrap();
+    let mut data = vec![0x07, 0xd2, 0, 0];
+    data.extend_from_slice(&denm);
+    let hex: String = data.iter().map(|b| format!("{b:02x}")).collect();
+    let out = d.path().join("run");
+    let pcap = d.path().join("air.pcap");
+    let emu = spawn(v2x_on(
+        212,
+        &[
+            "run",
+            "--config",
+            cfg.to_str().unwrap(),
+            "--pace",
+            "realtime",
+            "-q",
+            "--out",
+            out.to_str().unwrap(),
+            "--pcap",
+            pcap.to_str().unwrap(),
+        ],
+    ));
+    let report = d.path().join("report.json");
+    let py = spawn(python(
+        &st,
+        212,
+        "tests/rcl/udp_stack.py",
+        &["--hex".into(), hex, "--report".into(), report.display().to_string()],
+    ));
+    let e = finish(emu, Duration::from_secs(90));
+    let p = finish(py, Duration::from_secs(90));
+    ok(&e, "v2x-emu run");
+    ok(&p, "the rclpy udp stacks");
+    let r = json(&report);
+    assert!(r["sent"].as_u64().unwrap() >= 5, "{r}");
+    assert_eq!(r["matched"], true, "ego_b's stack received the DENM's bytes: {r}");
+    // From ego_a's address (node 2), on the DENM's port.
+    let i = r["received"].as_array().unwrap().iter().position(|x| x.as_str() == Some(&*data_hex(&data))).unwrap();
+    assert_eq!(r["addresses"][i], "02:00:00:00:00:02");
+    assert_eq!(r["ports"][i], 2002);
+    // On air as a GeoNetworking packet (the payloads of summary.json), and the run
+    // replays exactly without the stacks.
+    let s = json(&out.join("summary.json"));
+    assert!(s["frames"]["payloads"].as_u64().unwrap() >= 5, "{}", s["frames"]);
+    let o = Command::new(bin()).args(["run", "--transport", "direct", "-q", "--replay"]).arg(&out).output().unwrap();
+    ok(&o, "the replay");
+}
+
+fn data_hex(d: &[u8]) -> String {
+    d.iter().map(|b| format!("{b:02x}")).collect()
 }

@@ -62,10 +62,10 @@ npinc=$("$VENV/bin/python" -c 'import numpy; print(numpy.get_include())')
 
 V=$(cd "$VENV" && pwd)
 mkdir -p "$WS"
-echo "rcl: colcon build of msg/ into $WS"
+echo "rcl: colcon build of msg/ (v2x_msgs, and udp_msgs from msg/udp_msgs) into $WS"
 (
   export AMENT_PREFIX_PATH=$V CMAKE_PREFIX_PATH=$V PATH=$V/bin:$PATH
-  "$V/bin/colcon" --log-base "$WS/log" build --base-paths msg --build-base "$WS/build" --install-base "$WS/install" \
+  "$V/bin/colcon" --log-base "$WS/log" build --base-paths msg msg/udp_msgs --build-base "$WS/build" --install-base "$WS/install" \
     >"$WS/colcon.log" 2>&1 \
     || { tail -50 "$WS/colcon.log"; echo "rcl: colcon build of msg/ failed (log: $WS/colcon.log)" >&2; exit 1; }
 )
@@ -74,5 +74,5 @@ echo "rcl: colcon build of msg/ into $WS"
   set +u # colcon's setup scripts read unset variables
   # shellcheck disable=SC1091
   source "$WS/install/setup.sh"
-  "$V/bin/python" -c 'import rclpy, nav_msgs.msg, v2x_msgs.msg as m; m.Payload(); m.RxFrames(); m.NodeState(); m.ChannelStats(); print("rcl: v2x_msgs imports with rclpy", rclpy.__file__)'
+  "$V/bin/python" -c 'import rclpy, nav_msgs.msg, v2x_msgs.msg as m; m.Payload(); m.RxFrames(); m.NodeState(); m.ChannelStats(); import udp_msgs.msg as u; u.UdpPacket(); print("rcl: v2x_msgs and udp_msgs import with rclpy", rclpy.__file__)'
 )

@@ -32,6 +32,8 @@ pub struct ExternalSettings {
     pub max_speed_mps: f64,
     /// Allowance for a localisation correction between two poses [m].
     pub max_jump_m: f64,
+    /// `udp_msgs` packets carry the BTP header (`external.udp_btp_header`).
+    pub udp_btp_header: bool,
 }
 
 /// Everything the node and channel machines need, derived once from a [`Config`].
@@ -282,6 +284,7 @@ impl Scenario {
                 max_speed_mps: c.external.max_speed_mps,
                 max_jump_m: c.external.max_jump_m,
                 max_queued_payloads: c.external.max_queued_payloads as usize,
+                udp_btp_header: c.external.udp_btp_header,
             },
             rsus: c.rsus.count,
             grid,

@@ -137,3 +137,50 @@ pub fn packet(source: &Position, routing: Routing, port: u16, message: &[u8]) ->
     let p = c_its_parser::gn::Packet::Unsecured { basic, common, extended: Some(extended), payload: &btp };
     p.encode_to_vec().map_err(|e| EncodeError(format!("GeoNetworking packet: {}", e.message())))
 }
+
+/// The BTP-B destination port of a facilities PDU (UPER), from its ITS PDU header's
+/// message id: 2001 for a CAM, 2002 for a DENM, 2009 for a CPM (ETSI TS 103 248).
+#[must_use]
+pub fn port_of(pdu: &[u8]) -> Option<u16> {
+    match pdu.get(1)? {
+        2 => Some(PORT_CAM),
+        1 => Some(PORT_DENM),
+        14 => Some(2009),
+        _ => None,
+    }
+}
+
+/// What follows a GeoNetworking packet's headers: the BTP header and the facilities
+/// PDU, with the BTP destination port. None if `packet` is not an unsecured
+/// GeoNetworking packet carrying BTP.
+#[must_use]
+pub fn btp_of(packet: &[u8]) -> Option<(u16, &[u8])> {
+    use c_its_parser::gn::Decode as _;
+    let d = c_its_parser::gn::Packet::decode(packet).ok()?;
+    if !matches!(d.decoded.common().next_header, gn::NextAfterCommon::BTPA | gn::NextAfterCommon::BTPB) {
+        return None;
+    }
+    let payload = d.decoded.payload()?;
+    let len = usize::from(d.decoded.common().payload_length).min(payload.len());
+    let btp = &payload[..len];
+    (btp.len() >= 4).then(|| (u16::from_be_bytes([btp[0], btp[1]]), btp))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_btp_part_of_a_packet_is_found_again() {
+        let p =
+            Position { node: 3, rsu: false, t_ms: 1, lat_deg: 43.6, lon_deg: 7.0, speed_mps: 1.0, heading_deg: 9.0 };
+        let pdu = [1u8, 1, 0, 0, 0, 3, 42, 43];
+        assert_eq!(port_of(&pdu), Some(PORT_DENM));
+        let bytes = packet(&p, Routing::SingleHop, PORT_DENM, &pdu).unwrap();
+        let (port, btp) = btp_of(&bytes).unwrap();
+        assert_eq!(port, PORT_DENM);
+        assert_eq!(&btp[..4], &[0x07, 0xd2, 0, 0]);
+        assert_eq!(&btp[4..], &pdu);
+        assert!(btp_of(&[0x12, 0, 0]).is_none());
+    }
+}

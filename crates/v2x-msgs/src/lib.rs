@@ -144,6 +144,7 @@ pub fn all_specs() -> Vec<MsgSpec> {
         MeshFile::spec(),
         Marker::spec(),
         MarkerArray::spec(),
+        UdpPacket::spec(),
         Payload::spec(),
         ExternalInput::spec(),
         Frame::spec(),

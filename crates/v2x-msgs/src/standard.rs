@@ -262,3 +262,20 @@ ros_msg! {
         markers: Vec<Marker>,
     }
 }
+
+ros_msg! {
+    /// `udp_msgs/UdpPacket` (the `udp_msgs` package of ROS 2, field for field): what
+    /// `etsi_its_messages`' conversion node exchanges with a V2X radio, the UPER bytes
+    /// of a CAM or DENM with or without their BTP header (`/v2x/<id>/udp/rx` and
+    /// `/v2x/<id>/udp/tx`, docs/messages.md).
+    UdpPacket = "udp_msgs" / "UdpPacket" {
+        /// Stamp (the simulated instant of the reception) and frame.
+        header: Header,
+        /// The sender's address (its MAC address, `02:00:<node id>`).
+        address: String,
+        /// The sender's port (the BTP destination port: 2001 CAM, 2002 DENM).
+        src_port: u16,
+        /// The bytes: BTP header and facilities PDU, or the PDU alone.
+        data: Vec<u8>,
+    }
+}

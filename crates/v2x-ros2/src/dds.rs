@@ -239,11 +239,22 @@ pub fn topic(
     type_name: &str,
     qos: &QosProfile,
 ) -> Result<rustdds::Topic, DdsError> {
+    topic_of(node, full_name, "v2x_msgs", type_name, qos)
+}
+
+/// A topic of type `package/type_name` with an absolute name.
+pub fn topic_of(
+    node: &ros2_client::Node,
+    full_name: &str,
+    package: &str,
+    type_name: &str,
+    qos: &QosProfile,
+) -> Result<rustdds::Topic, DdsError> {
     let (ns, base) =
         full_name.rsplit_once('/').ok_or_else(|| DdsError::Entity(format!("bad topic name {full_name}")))?;
     let ns = if ns.is_empty() { "/" } else { ns };
     let name = Name::new(ns, base).map_err(DdsError::entity)?;
-    node.create_topic(&name, MessageTypeName::new("v2x_msgs", type_name), qos).map_err(DdsError::entity)
+    node.create_topic(&name, MessageTypeName::new(package, type_name), qos).map_err(DdsError::entity)
 }
 
 /// `/v2x/markers` with the standard `visualization_msgs/msg/MarkerArray` type (RViz).

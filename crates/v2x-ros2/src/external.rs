@@ -170,6 +170,16 @@ pub(super) struct Feed {
     gate: PoseGate,
     pose_owner: Option<Gid>,
     payload_owner: Option<Gid>,
+    /// The writer that owns `/v2x/<id>/udp/tx`.
+    udp_owner: Option<Gid>,
+    /// The vehicle's node id and the last pose accepted (x, y, vx, vy) [m, m/s], for the
+    /// GeoNetworking header of what its stack sends on `/udp/tx`.
+    node: u32,
+    last_pose: Option<(f64, f64, f64, f64)>,
+    /// `udp_msgs` packets carry the BTP header.
+    btp_header: bool,
+    /// The WGS84 projection of the area.
+    geo: v2x_etsi::geo::GeoOrigin,
     /// Reasons whose episode is under way (logged at its start).
     episode: [bool; Refusal::ALL.len()],
 }
@@ -188,6 +198,11 @@ impl Feed {
             gate: PoseGate::new(sc, v),
             pose_owner: None,
             payload_owner: None,
+            udp_owner: None,
+            node: sc.emulated + sc.external.vehicles.iter().position(|e| e.id == v.id).unwrap_or(0) as u32,
+            last_pose: None,
+            btp_header: sc.external.udp_btp_header,
+            geo: sc.geo,
             episode: [false; Refusal::ALL.len()],
         }
     }
@@ -255,6 +270,9 @@ impl Feed {
         };
         match self.gate.admit(&sample) {
             Ok(p) => {
+                if let ExternalInput::Pose { x_m, y_m, vx_mps, vy_mps } = p {
+                    self.last_pose = Some((x_m, y_m, vx_mps, vy_mps));
+                }
                 if self.fresh.replace(p).is_some() {
                     self.stats.poses_superseded += 1;
                 }
@@ -271,6 +289,11 @@ impl Feed {
         if !self.owns(gid, false) {
             return;
         }
+        self.enqueue(m, max_payload_bytes, max_queued);
+    }
+
+    /// Queue a payload for the next poll instant, or refuse it.
+    fn enqueue(&mut self, m: Result<msgs::Payload, String>, max_payload_bytes: u32, max_queued: usize) {
         match m.and_then(|m| payload_input(&m, max_payload_bytes).map_err(|e| e.0)) {
             Ok(p) if self.payloads.len() < max_queued => {
                 self.payloads.push_back(p);
@@ -282,6 +305,68 @@ impl Feed {
             ),
             Err(why) => self.refuse(Refusal::PayloadRefused, &why),
         }
+    }
+
+    /// A `udp_msgs/UdpPacket` from writer `gid` on `/v2x/<id>/udp/tx`: its ETSI message
+    /// (with or without its BTP header, `external.udp_btp_header`) goes out as a payload
+    /// in a GeoNetworking single-hop broadcast from the vehicle's last pose.
+    fn udp(&mut self, gid: Gid, m: Result<msgs::UdpPacket, String>, max_payload_bytes: u32, max_queued: usize) {
+        let owner = *self.udp_owner.get_or_insert(gid);
+        if owner != gid {
+            self.stats.payloads_read += 1;
+            return self.refuse(
+                Refusal::PayloadWriter,
+                &format!("a second writer {} on /v2x/{}/udp/tx", crate::wire::gid_hex(&gid), self.stats.vehicle),
+            );
+        }
+        let packet = m.and_then(|m| self.gn_packet(&m.data, m.header.stamp));
+        match packet {
+            Ok(bytes) => {
+                let size_on_air_bytes = bytes.len() as u32 + v2x_etsi::air::MAC_OVERHEAD_BYTES;
+                // Counted and bounded as the payloads of /tx, in the same queue.
+                self.stats.payloads_read += 1;
+                self.enqueue(Ok(msgs::Payload { data: bytes, size_on_air_bytes }), max_payload_bytes, max_queued);
+            }
+            Err(why) => {
+                self.stats.payloads_read += 1;
+                self.refuse(Refusal::PayloadRefused, &why);
+            }
+        }
+    }
+
+    /// The GeoNetworking packet of a stack's ETSI message.
+    fn gn_packet(&self, data: &[u8], stamp: msgs::Time) -> Result<Vec<u8>, String> {
+        let (port, pdu) = if self.btp_header {
+            if data.len() < 5 {
+                return Err(format!("a udp_msgs packet of {} bytes: a BTP header and a message expected (external.udp_btp_header = true)", data.len()));
+            }
+            (u16::from_be_bytes([data[0], data[1]]), &data[4..])
+        } else {
+            let port = v2x_etsi::gn::port_of(data).ok_or_else(|| {
+                format!(
+                    "message id {:?}: not a CAM (2), DENM (1) or CPM (14), so no BTP port (send the BTP header: external.udp_btp_header = true)",
+                    data.get(1)
+                )
+            })?;
+            (port, data)
+        };
+        let Some((x, y, vx, vy)) = self.last_pose else {
+            return Err(
+                "a udp_msgs packet before the vehicle's first pose: no position for its GeoNetworking header".into()
+            );
+        };
+        let (lat_deg, lon_deg) = self.geo.to_wgs84(x, y);
+        let t_ms = u64::from(stamp.sec.max(0) as u32) * 1000 + u64::from(stamp.nanosec / 1_000_000);
+        let source = v2x_etsi::gn::Position {
+            node: self.node,
+            rsu: false,
+            t_ms,
+            lat_deg,
+            lon_deg,
+            speed_mps: vx.hypot(vy),
+            heading_deg: v2x_etsi::geo::heading_from_north_deg(vy.atan2(vx)),
+        };
+        v2x_etsi::gn::packet(&source, v2x_etsi::gn::Routing::SingleHop, port, pdu).map_err(|e| e.to_string())
     }
 
     /// The refusals since the node last looked, as inputs (in reason order).
@@ -386,7 +471,8 @@ fn topic(
         .map_err(|e| DdsError::Entity(format!("topic {full}: {e:?}")))
 }
 
-/// Subscribe external vehicle `k`'s pose topic and `/v2x/<id>/tx` on its own node, and
+/// Subscribe external vehicle `k`'s pose topic, `/v2x/<id>/tx` and `/v2x/<id>/udp/tx`
+/// on its own node, and
 /// spawn the task that fills its feed until `shutdown`.
 pub(super) fn start_feed(
     node: &mut ros2_client::Node,
@@ -408,16 +494,23 @@ pub(super) fn start_feed(
     let tx_sub = node
         .create_subscription::<msgs::Payload>(&tt, None)
         .map_err(|e| DdsError::Entity(format!("{tx_name}: {e:?}")))?;
+    let udp_name = crate::wire::udp_tx_topic(&v.id);
+    let ut =
+        topic(node, &udp_name, msgs::UdpPacket::PACKAGE, msgs::UdpPacket::NAME, &qos_reader(limits.1.max(16) * 2))?;
+    let udp_sub = node
+        .create_subscription::<msgs::UdpPacket>(&ut, None)
+        .map_err(|e| DdsError::Entity(format!("{udp_name}: {e:?}")))?;
+    let subs = (tx_sub, udp_sub);
     let sub_err = |e| DdsError::Entity(format!("{pose_topic}: {e:?}"));
     let v = v.clone();
     let task = match v.pose_type {
         PoseType::Odometry => {
             let sub = node.create_subscription::<msgs::Odometry>(&pt, None).map_err(sub_err)?;
-            tokio::spawn(feed_task(feed.clone(), sub, tx_sub, limits, shutdown, move |m| odometry_sample(&v, &m)))
+            tokio::spawn(feed_task(feed.clone(), sub, subs, limits, shutdown, move |m| odometry_sample(&v, &m)))
         }
         PoseType::PoseStamped => {
             let sub = node.create_subscription::<msgs::PoseStamped>(&pt, None).map_err(sub_err)?;
-            tokio::spawn(feed_task(feed.clone(), sub, tx_sub, limits, shutdown, move |m| pose_stamped_sample(&v, &m)))
+            tokio::spawn(feed_task(feed.clone(), sub, subs, limits, shutdown, move |m| pose_stamped_sample(&v, &m)))
         }
     };
     Ok((feed, task))
@@ -426,7 +519,7 @@ pub(super) fn start_feed(
 async fn feed_task<M>(
     feed: SharedFeed,
     pose_sub: ros2_client::Subscription<M>,
-    tx_sub: ros2_client::Subscription<msgs::Payload>,
+    (tx_sub, udp_sub): (ros2_client::Subscription<msgs::Payload>, ros2_client::Subscription<msgs::UdpPacket>),
     (max_payload_bytes, max_queued): (u32, usize),
     mut shutdown: tokio::sync::watch::Receiver<bool>,
     convert: impl Fn(M) -> Sample + Send + 'static,
@@ -437,6 +530,8 @@ async fn feed_task<M>(
     futures::pin_mut!(poses);
     let payloads = tx_sub.async_stream();
     futures::pin_mut!(payloads);
+    let udp = udp_sub.async_stream();
+    futures::pin_mut!(udp);
     loop {
         tokio::select! {
             _ = shutdown.changed() => break,
@@ -465,6 +560,17 @@ async fn feed_task<M>(
                     Err(e) => {
                         f.stats.payloads_read += 1;
                         f.refuse(Refusal::PayloadRefused, &format!("undecodable: {e:?}"));
+                    }
+                }
+            }
+            item = udp.next() => {
+                let Some(item) = item else { break };
+                let Ok(mut f) = feed.lock() else { break };
+                match item {
+                    Ok((m, info)) => f.udp(info.publisher_gid(), Ok(m), max_payload_bytes, max_queued),
+                    Err(e) => {
+                        f.stats.payloads_read += 1;
+                        f.refuse(Refusal::PayloadRefused, &format!("undecodable udp_msgs packet: {e:?}"));
                     }
                 }
             }

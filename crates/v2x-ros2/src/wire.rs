@@ -80,6 +80,18 @@ pub fn valid_run_id(id: &str) -> bool {
     !id.is_empty() && id.len() <= 64 && id.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
 }
 
+/// The topic on which external vehicle `name` receives the ETSI messages it decoded, as
+/// `udp_msgs/UdpPacket` (what `etsi_its_messages`' conversion node reads).
+pub fn udp_rx_topic(name: &str) -> String {
+    format!("/v2x/{name}/udp/rx")
+}
+
+/// The topic from which external vehicle `name`'s stack sends ETSI messages, as
+/// `udp_msgs/UdpPacket`.
+pub fn udp_tx_topic(name: &str) -> String {
+    format!("/v2x/{name}/udp/tx")
+}
+
 /// A node's reactivity from its wire code.
 pub fn reactivity(code: u8) -> Reactivity {
     match code {

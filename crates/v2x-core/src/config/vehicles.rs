@@ -251,6 +251,11 @@ pub struct ExternalConfig {
     /// difference of their stamps plus this is implausible: dropped and counted. It is
     /// the allowance for a localisation correction [m].
     pub max_jump_m: f64,
+    /// `udp_msgs/UdpPacket` on `/v2x/<id>/udp/rx` and `/udp/tx` carries the BTP header
+    /// before the message (etsi_its_messages' conversion node: `has_btp_destination_port`),
+    /// or the UPER message alone. Left out of a written scenario when true.
+    #[serde(skip_serializing_if = "is_true")]
+    pub udp_btp_header: bool,
 }
 
 impl Default for ExternalConfig {
@@ -263,6 +268,7 @@ impl Default for ExternalConfig {
             max_queued_payloads: 16,
             max_speed_mps: 70.0,
             max_jump_m: 10.0,
+            udp_btp_header: true,
         }
     }
 }
@@ -313,4 +319,9 @@ fn reserved_name(s: &str) -> bool {
     let numbered =
         |prefix: &str| s.strip_prefix(prefix).is_some_and(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()));
     s == "channel" || numbered("veh_") || numbered("rsu_") || numbered("nodes_")
+}
+
+#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+fn is_true(b: &bool) -> bool {
+    *b
 }

@@ -1,6 +1,7 @@
 //! The channel node `/v2x/channel` and every endpoint it holds: the protocol topics
 //! (each node's downlink, the shared uplink, scenario, membership, heartbeat) and the
-//! user-facing ones (`/clock`, `/v2x/<node>/rx`, `/v2x/channel/stats`, `/v2x/markers`).
+//! user-facing ones (`/clock`, `/v2x/<node>/rx`, `/v2x/<id>/udp/rx` of external
+//! vehicles, `/v2x/channel/stats`, `/v2x/markers`).
 
 use crate::dds;
 use crate::wire;
@@ -20,6 +21,9 @@ pub(super) struct Endpoints {
     pub(super) down_pubs: Vec<Publisher<msgs::Downlink>>,
     /// Each node's decoded frames for users, by node id.
     pub(super) rx_pubs: Vec<Publisher<msgs::RxFrames>>,
+    /// Each external vehicle's decoded ETSI messages as `udp_msgs/UdpPacket`
+    /// (`/v2x/<id>/udp/rx`), by node id (None for the other nodes).
+    pub(super) udp_pubs: Vec<Option<Publisher<msgs::UdpPacket>>>,
     pub(super) scenario_pub: Publisher<msgs::Scenario>,
     pub(super) membership_pub: Publisher<msgs::Membership>,
     pub(super) heartbeat_pub: Option<Publisher<msgs::Heartbeat>>,
@@ -57,6 +61,7 @@ impl Endpoints {
         let heartbeat_sub = node.create_subscription(&hb_topic, None).map_err(setup("subscription /v2x/heartbeat"))?;
         let mut down_pubs = Vec::new();
         let mut rx_pubs = Vec::new();
+        let mut udp_pubs = Vec::new();
         for id in 0..sc.nodes() {
             let name = sc.node_name(id);
             let d =
@@ -64,6 +69,16 @@ impl Endpoints {
             down_pubs.push(node.create_publisher(&d, None).map_err(setup("downlink publisher"))?);
             let r = t(&node, &format!("/v2x/{name}/rx"), msgs::RxFrames::NAME, &dds::qos_user(100))?;
             rx_pubs.push(node.create_publisher(&r, None).map_err(setup("rx publisher"))?);
+            let udp = if sc.is_external(id) {
+                let name = wire::udp_rx_topic(&name);
+                let u =
+                    dds::topic_of(&node, &name, msgs::UdpPacket::PACKAGE, msgs::UdpPacket::NAME, &dds::qos_user(100))
+                        .map_err(|e| Ros2Error::Setup(format!("topic {name}: {e}")))?;
+                Some(node.create_publisher(&u, None).map_err(setup("udp publisher"))?)
+            } else {
+                None
+            };
+            udp_pubs.push(udp);
         }
         Ok(Endpoints {
             up_sub: Some(up_sub),
@@ -72,6 +87,7 @@ impl Endpoints {
             markers_pub,
             down_pubs,
             rx_pubs,
+            udp_pubs,
             scenario_pub,
             membership_pub,
             heartbeat_pub: Some(heartbeat_pub),

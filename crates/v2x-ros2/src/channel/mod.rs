@@ -132,7 +132,7 @@ impl ChannelSide {
                 anomalies_reported: 0,
             })
             .collect();
-        let listeners = RxListeners::new(peers.iter().map(|p| p.name.clone()));
+        let listeners = RxListeners::new(peers.iter().map(|p| p.name.clone()), sc.external.udp_btp_header);
         Ok(ChannelSide {
             sc,
             run_id,
@@ -406,7 +406,7 @@ impl ChannelSide {
                 _ => None,
             };
             let msg = self.step_message(&mut sim.coord, id, kind::STEP, t);
-            self.listeners.show(id as usize, &msg.rx, &self.ends.rx_pubs).await;
+            self.listeners.show(id as usize, &msg.rx, &self.ends.rx_pubs, &self.ends.udp_pubs).await;
             let forged = match self.opts.forge {
                 Some((n, at)) if n == id && t >= at => {
                     self.opts.forge = None;
@@ -452,7 +452,7 @@ impl ChannelSide {
                 })
                 .collect();
             if !frames.is_empty() {
-                self.listeners.show(id, &frames, &self.ends.rx_pubs).await;
+                self.listeners.show(id, &frames, &self.ends.rx_pubs, &self.ends.udp_pubs).await;
             }
         }
     }
