@@ -139,7 +139,19 @@ fn config_subcommand_prints_a_complete_file_that_round_trips() {
     let text = String::from_utf8(out.stdout).unwrap();
     let c = v2x_core::config::Config::from_toml_str(&text, "printed").unwrap();
     assert_eq!(c, v2x_core::config::Config::preset("baseline").unwrap());
-    for key in ["[mechanisms]", "adaptive_cw = false", "sinr_threshold_db", "implicit_ack_timeout_ms"] {
+    for key in [
+        "[mechanisms]",
+        "adaptive_cw = false",
+        "sinr_threshold_db",
+        "implicit_ack_timeout_ms",
+        "[beacons]",
+        "format = \"fixed\"",
+        "[beacons.cam]",
+        "n_gen_cam = 3",
+        "[geo]",
+        "origin_lat_deg",
+        "udp_btp_header = true",
+    ] {
         assert!(text.contains(key), "{key}");
     }
 }

@@ -309,3 +309,49 @@ fn events_name_a_wrong_origin_and_their_ranges() {
         assert!(!o.status.success() && stderr(&o).contains(want), "{event}: {}", stderr(&o));
     }
 }
+
+/// Generation instants [ms] of each station's own CAMs in a capture (retransmissions
+/// of a CAM counted once).
+fn cam_instants(pcap: &Path) -> BTreeMap<u64, Vec<u64>> {
+    let rows = tshark(pcap, &["wlan.ta", "its.messageID", "its.stationID", "cam.generationDeltaTime"]);
+    let mut out: BTreeMap<u64, Vec<u64>> = BTreeMap::new();
+    for r in rows.iter().filter(|r| r[1] == "2") {
+        let id: u64 = r[2].parse().unwrap();
+        if r[0] != format!("02:00:00:00:00:{id:02x}") {
+            continue; // a relay
+        }
+        let g: u64 = r[3].parse().unwrap();
+        let v = out.entry(id).or_default();
+        if v.last() != Some(&g) {
+            v.push(g);
+        }
+    }
+    out
+}
+
+#[test]
+fn in_a_run_standing_vehicles_send_a_cam_a_second_and_straight_driving_ones_every_4_m() {
+    let d = tempfile::tempdir().unwrap();
+    // Standing: T_GenCamMax.
+    let standing = "duration_s = 8.0\nrate_policy = \"fixed\"\n[vehicles]\ncount = 4\nmobility = \"static\"\n\
+                    positions = [[0.0, 0.0], [30.0, 0.0], [0.0, 60.0], [-90.0, 0.0]]\n[beacons]\nformat = \"cam\"\n";
+    cam_run(d.path(), standing, &[]);
+    let cams = cam_instants(&d.path().join("air.pcap"));
+    assert_eq!(cams.len(), 4);
+    for (id, g) in &cams {
+        assert!(g.len() >= 7, "station {id}: {g:?}");
+        assert!(g.windows(2).all(|w| w[1] - w[0] == 1000), "station {id}: {g:?}");
+    }
+    // 20 m/s on straight streets (turning only at the boundary): the 4 m rule, every
+    // 200 ms, with the fixed 10 Hz policy's T_GenCam_DCC of 100 ms not binding.
+    let d = tempfile::tempdir().unwrap();
+    let straight = "duration_s = 8.0\nrate_policy = \"fixed\"\n[vehicles]\ncount = 8\nspeed_min_mps = 20.0\n\
+                    speed_max_mps = 20.0\np_straight = 1.0\np_left = 0.0\np_right = 0.0\n[beacons]\nformat = \"cam\"\n";
+    cam_run(d.path(), straight, &[]);
+    let cams = cam_instants(&d.path().join("air.pcap"));
+    assert_eq!(cams.len(), 8);
+    let gaps: Vec<u64> = cams.values().flat_map(|g| g.windows(2).map(|w| w[1] - w[0]).collect::<Vec<_>>()).collect();
+    let at_200 = gaps.iter().filter(|&&g| (199..=201).contains(&g)).count();
+    assert!(at_200 * 100 >= gaps.len() * 90, "{at_200} of {} gaps are 200 ms: {gaps:?}", gaps.len());
+    assert!(gaps.iter().all(|&g| (99..=201).contains(&g)), "{gaps:?}");
+}

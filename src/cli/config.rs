@@ -53,6 +53,35 @@ pub(crate) fn cmd_config(a: ConfigArgs) -> Result<()> {
         Some(name) => Config::preset(&name).with_context(|| format!("unknown preset `{name}`"))?,
         None => Config::default(),
     };
-    print!("{}", toml::to_string_pretty(&c)?);
+    print!("{}", complete_toml(&c)?);
     Ok(())
+}
+
+/// The whole scenario as TOML, every key with its value: the sections a written
+/// scenario leaves out at their defaults (`[beacons]`, `[geo]`,
+/// `external.udp_btp_header`, so that older scenarios keep their digests) are put back.
+fn complete_toml(c: &Config) -> Result<String> {
+    let mut text = toml::to_string_pretty(c)?;
+    if c.external.udp_btp_header {
+        // At the end of the [external] table (before the next table, if any).
+        let at = text.find("\n[external]\n").map(|i| i + "\n[external]\n".len());
+        if let Some(start) = at {
+            let end = text[start..].find("\n[").map_or(text.len(), |k| start + k + 1);
+            text.insert_str(end, "udp_btp_header = true\n");
+        }
+    }
+    #[derive(serde::Serialize)]
+    struct Defaults<'a> {
+        #[serde(skip_serializing_if = "Option::is_none")]
+        beacons: Option<&'a v2x_core::config::BeaconsConfig>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        geo: Option<&'a v2x_core::config::GeoConfig>,
+    }
+    let d =
+        Defaults { beacons: c.beacons.is_default().then_some(&c.beacons), geo: c.geo.is_default().then_some(&c.geo) };
+    if d.beacons.is_some() || d.geo.is_some() {
+        text.push('\n');
+        text.push_str(&toml::to_string_pretty(&d)?);
+    }
+    Ok(text)
 }

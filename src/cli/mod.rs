@@ -141,6 +141,18 @@ pub(crate) fn main() {
 /// Exit code of a run aborted by a second signal (a first one ends it cleanly: 130).
 pub(crate) const EXIT_ABORTED: i32 = 131;
 
+/// Held by whoever ends the process: the signal handler aborting (131) or the run
+/// exiting after its outputs are in place. Without it a second signal that comes as the
+/// run exits could mark the folder aborted while the process exits 130.
+static EXITING: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Exit with `code` once the outputs are in place, unless an abort is under way (then
+/// it finishes, and exits 131).
+pub(crate) fn exit_after_outputs(code: i32) -> ! {
+    let _held = EXITING.lock();
+    std::process::exit(code)
+}
+
 /// SIGINT, SIGTERM and SIGHUP end a run cleanly (outputs so far, marked partial); a
 /// second signal aborts at once with [`EXIT_ABORTED`], its output folders marked
 /// `INCOMPLETE` (a recording left as `v2x_0.mcap.part`, never under its final name).
@@ -149,6 +161,7 @@ pub(crate) fn stop_on_signals(what: &'static str) -> Arc<AtomicBool> {
     let s = stop.clone();
     let _ = ctrlc::set_handler(move || {
         if s.swap(true, Ordering::SeqCst) {
+            let _held = EXITING.lock();
             let withdrawn = v2x_record::bag::withdraw_finished();
             let dirs = v2x_emu::lab::output::mark_aborted("aborted by a second signal");
             let marked: Vec<String> = dirs.iter().map(|d| d.join("INCOMPLETE").display().to_string()).collect();

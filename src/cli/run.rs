@@ -230,11 +230,11 @@ pub(crate) fn finish_run(
             ts.map_or(0, |t| t.membership_conflicts),
             ts.map_or(0, |t| t.forged_downlinks)
         );
-        std::process::exit(4);
+        super::exit_after_outputs(4);
     }
     if result.partial {
         eprintln!("run interrupted at {:.3} s simulated; outputs marked partial", result.simulated_s);
-        std::process::exit(130);
+        super::exit_after_outputs(130);
     }
     nothing_measured(&summary)?;
     Ok(())
