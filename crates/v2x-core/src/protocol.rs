@@ -52,6 +52,19 @@ pub enum FrameKind {
     Denm,
 }
 
+impl FrameKind {
+    /// Its code in `v2x_msgs/Frame.kind` and in captures: 0 beacon, 1 relay, 2 payload,
+    /// 3 DENM.
+    pub fn code(self) -> u8 {
+        match self {
+            FrameKind::Beacon => 0,
+            FrameKind::Relay => 1,
+            FrameKind::Payload => 2,
+            FrameKind::Denm => 3,
+        }
+    }
+}
+
 /// Application payload bytes, shared (not copied) between the machines.
 pub type Payload = std::sync::Arc<[u8]>;
 

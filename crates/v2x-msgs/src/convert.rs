@@ -56,12 +56,7 @@ impl From<&ProtoFrame> for Frame {
     fn from(f: &ProtoFrame) -> Frame {
         Frame {
             sender: f.sender,
-            kind: match f.kind {
-                FrameKind::Beacon => 0,
-                FrameKind::Relay => 1,
-                FrameKind::Payload => 2,
-                FrameKind::Denm => 3,
-            },
+            kind: f.kind.code(),
             origin: f.origin,
             msg_id: f.msg_id,
             gen_time: f.gen_time.into(),

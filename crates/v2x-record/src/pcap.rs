@@ -88,13 +88,7 @@ impl PcapFile {
 type TxKey = (NodeId, u8, NodeId, u32, u8, u64);
 
 fn tx_key(sender: NodeId, f: &Frame) -> TxKey {
-    let kind = match f.kind {
-        FrameKind::Beacon => 0,
-        FrameKind::Relay => 1,
-        FrameKind::Payload => 2,
-        FrameKind::Denm => 3,
-    };
-    (sender, kind, f.origin, f.msg_id, f.attempt, f.gen_time.as_nanos())
+    (sender, f.kind.code(), f.origin, f.msg_id, f.attempt, f.gen_time.as_nanos())
 }
 
 /// The capture sink: the air, and optionally each receiver's decodes.
@@ -128,12 +122,7 @@ fn fixed_record(f: &Frame) -> Vec<u8> {
     b.extend_from_slice(&f.msg_id.to_be_bytes());
     b.extend_from_slice(&f.gen_time.as_nanos().to_be_bytes());
     b.push(f.attempt);
-    b.push(match f.kind {
-        FrameKind::Beacon => 0,
-        FrameKind::Relay => 1,
-        FrameKind::Payload => 2,
-        FrameKind::Denm => 3,
-    });
+    b.push(f.kind.code());
     for v in [f.x_m, f.y_m, f.speed_mps, f.heading_rad] {
         b.extend_from_slice(&v.to_be_bytes());
     }
