@@ -9,5 +9,7 @@ mod sys;
 static GUARD: sys::Guard = sys::Guard;
 
 fn main() {
+    // Scenarios on a SUMO trace read it through v2x-sumo.
+    v2x_sumo::install();
     cli::main();
 }

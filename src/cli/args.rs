@@ -70,10 +70,14 @@ impl ScenarioArgs {
     pub(crate) fn load(&self) -> Result<Config> {
         let mut c = match (&self.config, &self.preset) {
             (Some(p), _) => v2x_record::files::config_from_file(p)?,
-            (None, Some(name)) => Config::preset(name).with_context(|| {
-                let names: Vec<&str> = v2x_core::config::PRESETS.iter().map(|(n, _)| *n).collect();
-                format!("unknown preset `{name}`; known presets: {}", names.join(", "))
-            })?,
+            (None, Some(name)) => {
+                let mut c = Config::preset(name).with_context(|| {
+                    let names: Vec<&str> = v2x_core::config::PRESETS.iter().map(|(n, _)| *n).collect();
+                    format!("unknown preset `{name}`; known presets: {}", names.join(", "))
+                })?;
+                v2x_record::files::locate_trace(&mut c, std::path::Path::new(v2x_core::config::PRESET_DIR))?;
+                c
+            }
             (None, None) => Config::default(),
         };
         if let Some(v) = self.vehicles {

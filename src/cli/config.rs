@@ -44,7 +44,7 @@ pub(crate) fn cmd_config(a: ConfigArgs) -> Result<()> {
             v2x_core::budget::human(direct.total()),
             v2x_core::budget::human(ros2.total())
         );
-        if let Some(why) = c.measures_nothing() {
+        if let Some(why) = sc.config().measures_nothing() {
             eprintln!("warning: this run would measure nothing ({why}); `run` would exit 3 with blr null");
         }
         return Ok(());

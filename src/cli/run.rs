@@ -68,7 +68,7 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
         TransportArg::Ros2 => v2x_core::budget::Hosting::Ros2 { hosted: sc.nodes() },
     };
     check_memory(&sc, hosting, a.scenario.max_memory_gb)?;
-    if let Some(why) = config.measures_nothing() {
+    if let Some(why) = sc.config().measures_nothing() {
         eprintln!("warning: this run will measure nothing ({why}); it will exit 3 with blr null");
     }
     if let Some(dir) = &a.out {

@@ -47,7 +47,12 @@ pub(crate) fn cmd_sweep(a: SweepArgs) -> Result<()> {
             let p = origin_dir.unwrap_or_default().join(b);
             v2x_record::files::config_from_file(&p)?
         }
-        (None, Some(name)) => Config::preset(name).with_context(|| format!("unknown preset `{name}`"))?,
+        (None, Some(name)) => {
+            let mut c = Config::preset(name).with_context(|| format!("unknown preset `{name}`"))?;
+            // The trace's digest is part of every point's identity.
+            v2x_record::files::locate_trace(&mut c, std::path::Path::new(v2x_core::config::PRESET_DIR))?;
+            c
+        }
         (None, None) => Config::default(),
     };
     let stop = Arc::new(AtomicBool::new(false));

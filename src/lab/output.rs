@@ -93,6 +93,23 @@ pub struct ExternalSummary {
     pub counts: v2x_core::metrics::ExternalCounts,
 }
 
+/// The trace a run's vehicles followed.
+#[derive(Debug, Clone, Serialize)]
+pub struct TraceSummary {
+    /// The FCD file.
+    pub file: String,
+    /// Its SHA-256.
+    pub sha256: String,
+    /// The trace instant that is simulated time 0 [s].
+    pub begin_s: f64,
+    /// Trace vehicles present at some instant of the run.
+    pub vehicles: usize,
+    /// Trace steps from simulated time 0 on [steps].
+    pub steps: u64,
+    /// The most vehicles in one step of the run [vehicles].
+    pub max_per_step: u32,
+}
+
 /// `summary.json`. Every field but `wall_time_s` and `transport` is identical across
 /// transports for the same config and seed.
 #[derive(Debug, Clone, Serialize)]
@@ -107,6 +124,9 @@ pub struct Summary {
     pub radius_m: f64,
     /// Simulated duration [s].
     pub duration_s: f64,
+    /// The trace of a run on one (`vehicles.mobility = "sumo-trace"`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trace: Option<TraceSummary>,
     /// Master seed.
     pub seed: u64,
     /// `direct` or `ros2`.
@@ -198,6 +218,14 @@ impl Summary {
             rsus: sc.rsus,
             radius_m: sc.grid.radius_m,
             duration_s: sc.config().duration_s,
+            trace: sc.trace.as_ref().map(|t| TraceSummary {
+                file: c.vehicles.trace.file.clone(),
+                sha256: t.index.sha256.clone(),
+                begin_s: t.index.begin_s,
+                vehicles: t.index.vehicles.len(),
+                steps: t.index.steps,
+                max_per_step: t.index.max_per_step,
+            }),
             seed: sc.seed,
             transport: r.transport.name(),
             partial: r.partial,
@@ -275,11 +303,20 @@ impl Summary {
     pub fn human(&self) -> String {
         let mut s = String::new();
         s += &format!(
-            "v2x-emu {} | {} vehicles, {} RSUs, R = {} m, {} s, seed {}, transport {}{}\n",
+            "v2x-emu {} | {} vehicles, {} RSUs, {}, {} s, seed {}, transport {}{}\n",
             self.version,
             self.vehicles,
             self.rsus,
-            self.radius_m,
+            match &self.trace {
+                Some(t) => format!(
+                    "SUMO trace {} (at most {} at once)",
+                    std::path::Path::new(&t.file)
+                        .file_name()
+                        .map_or(t.file.clone(), |n| n.to_string_lossy().into_owned()),
+                    t.max_per_step
+                ),
+                None => format!("R = {} m", self.radius_m),
+            },
             self.duration_s,
             self.seed,
             self.transport,
@@ -480,6 +517,28 @@ fn csv_bytes<T: Serialize>(rows: impl IntoIterator<Item = T>) -> anyhow::Result<
     w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))
 }
 
+/// `nodes.csv` of a run on a trace: each trace vehicle's SUMO id and the instants it is
+/// present ([first, last], simulated time) in three more columns (empty for RSUs and
+/// external vehicles).
+fn with_trace_columns(nodes: &[u8], ix: &v2x_core::trace::TraceIndex) -> anyhow::Result<Vec<u8>> {
+    let mut r = csv::Reader::from_reader(nodes);
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut header = r.headers()?.clone();
+    header.extend(["sumo_id", "present_from_s", "present_to_s"]);
+    w.write_record(&header)?;
+    for (j, row) in r.records().enumerate() {
+        let mut row = row?;
+        match ix.vehicles.get(j) {
+            Some(v) => {
+                row.extend([v.name.clone(), format!("{}", v.first.as_secs_f64()), format!("{}", v.last.as_secs_f64())]);
+            }
+            None => row.extend(["", "", ""]),
+        }
+        w.write_record(&row)?;
+    }
+    w.into_inner().map_err(|e| anyhow::anyhow!("{e}"))
+}
+
 /// An output file: its name in the output directory and its bytes.
 pub type OutputFile = (&'static str, Vec<u8>);
 
@@ -495,6 +554,10 @@ pub fn render(r: &RunResult) -> anyhow::Result<(Summary, Vec<OutputFile>)> {
     let prr = csv_bytes(r.metrics.prr_rows())?;
     let sc = r.scenario.clone();
     let nodes = csv_bytes(r.metrics.node_rows(move |j| sc.node_name(j)))?;
+    let nodes = match &r.scenario.trace {
+        Some(t) => with_trace_columns(&nodes, &t.index)?,
+        None => nodes,
+    };
     let (scenario, record) = v2x_record::inputs::render_files(&r.scenario, &r.inputs, r.end(), r.partial)?;
     let mut files = Vec::new();
     if !r.scenario.events.is_empty() {

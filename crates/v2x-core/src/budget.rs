@@ -135,6 +135,18 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
     if sc.propagation.shadowing() == Shadowing::Correlated {
         parts.push((format!("correlated links ({n}² / 2)"), 16 * n * n / 2));
     }
+    if let Some(t) = &sc.trace {
+        // The index (a name and an interval per vehicle, and the reader's id map), and
+        // the window of steps held (a present vehicle needs its step and the next; a few
+        // steps at most, of the largest step's samples), plus the reader's buffers.
+        let tv = t.index.vehicles.len() as u64;
+        let names: u64 = t.index.vehicles.iter().map(|v| v.name.len() as u64).sum();
+        let sample = std::mem::size_of::<crate::trace::TraceSample>() as u64;
+        parts.push((
+            format!("trace ({tv} vehicles, {} at most per step)", t.index.max_per_step),
+            tv * 160 + 2 * names + 8 * u64::from(t.index.max_per_step) * sample + 4 * (64 << 10),
+        ));
+    }
     let ext = u64::from(sc.vehicles - sc.emulated);
     if ext > 0 {
         let polls = per(secs / sc.external.poll.as_secs_f64().max(1e-9));

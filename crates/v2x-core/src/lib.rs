@@ -43,3 +43,4 @@ pub mod scenario;
 pub mod step;
 pub mod stream;
 pub mod time;
+pub mod trace;

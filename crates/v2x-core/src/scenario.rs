@@ -161,6 +161,11 @@ pub struct Scenario {
     pub geo: v2x_etsi::geo::GeoOrigin,
     /// Scripted events (`[[events]]`), announced by DENMs; their index is the event id.
     pub events: Vec<DenmEvent>,
+    /// The trace of `vehicles.mobility = "sumo-trace"`: its vehicles are ids
+    /// `0..emulated`, each present from its first trace instant to its last.
+    pub trace: Option<std::sync::Arc<crate::trace::Trace>>,
+    /// How far from the frame's origin a node may be [m] (the channel refuses further).
+    position_limit_m: f64,
 }
 
 /// A scripted event: who detects it, when, where, and how its DENMs go out.
@@ -248,19 +253,31 @@ impl Scenario {
         &self.config
     }
 
-    /// Validate and derive.
+    /// Validate and derive (a trace is opened with the reader the program installed:
+    /// [`crate::trace::install_opener`]).
     pub fn new(config: &Config) -> Result<Scenario, ConfigError> {
         config.validate()?;
-        let c = config;
+        let (trace, filled) = match config.vehicles.mobility {
+            MobilityModel::SumoTrace => {
+                let (t, c) = crate::trace::load(config)?;
+                (Some(t), Some(c))
+            }
+            _ => (None, None),
+        };
+        let c = filled.as_ref().unwrap_or(config);
         let grid = Grid { radius_m: c.area.radius_m, spacing_m: c.area.grid_spacing_m };
         let rsu_positions = if c.rsus.positions.is_empty() {
-            if c.rsus.count == 0 {
-                Vec::new()
-            } else {
-                grid.default_rsu_sites()
+            match (&trace, c.rsus.count) {
+                (_, 0) => Vec::new(),
+                (Some(t), _) => crate::trace::default_rsu_sites(&t.index),
+                (None, _) => grid.default_rsu_sites(),
             }
         } else {
             c.rsus.positions.iter().map(|p| (p[0], p[1])).collect()
+        };
+        let position_limit_m = match &trace {
+            Some(t) => crate::trace::position_limit_m(&t.index),
+            None => grid.radius_m * 1.001 + 1.0,
         };
         let static_positions = match c.vehicles.mobility {
             MobilityModel::Static => Some(c.vehicles.positions.iter().map(|p| (p[0], p[1])).collect()),
@@ -358,6 +375,8 @@ impl Scenario {
                     })
                     .collect()
             },
+            trace,
+            position_limit_m,
         })
     }
 
@@ -397,9 +416,30 @@ impl Scenario {
     }
 
     /// How far from the area's centre a node may report itself [m]: the radius, with a
-    /// margin for rounding. The channel refuses a position beyond it.
+    /// margin for rounding (on a trace: the farthest corner of its extent from the
+    /// frame's origin, with a margin). The channel refuses a position beyond it.
     pub fn position_limit_m(&self) -> f64 {
-        self.grid.radius_m * 1.001 + 1.0
+        self.position_limit_m
+    }
+
+    /// The trace vehicle `id` (None: not a trace vehicle).
+    pub fn trace_vehicle(&self, id: NodeId) -> Option<&crate::trace::TraceVehicle> {
+        self.trace.as_ref().and_then(|t| t.index.vehicles.get(id as usize))
+    }
+
+    /// Whether node `id` exists at `t`: a trace vehicle from its first trace instant to
+    /// its last, every other node always.
+    #[inline]
+    pub fn present(&self, id: NodeId, t: SimTime) -> bool {
+        self.trace_vehicle(id).is_none_or(|v| v.present(t))
+    }
+
+    /// Whether node `id` exists over [`from`, `to`] (a frame's receiver; an intended
+    /// receiver over a beacon's deadline): a trace vehicle entered strictly before `from`
+    /// (its position is known) and leaves at or after `to`.
+    #[inline]
+    pub fn present_over(&self, id: NodeId, from: SimTime, to: SimTime) -> bool {
+        self.trace_vehicle(id).is_none_or(|v| v.first < from && to <= v.last)
     }
 
     /// Whether a node is an external vehicle.

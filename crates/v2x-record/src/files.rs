@@ -35,5 +35,31 @@ pub fn read_text_file(path: &Path) -> Result<String, ConfigError> {
 /// does that).
 pub fn config_from_file(path: &Path) -> Result<Config, ConfigError> {
     let text = read_text_file(path)?;
-    Config::from_toml_str(&text, &path.display().to_string())
+    let mut c = Config::from_toml_str(&text, &path.display().to_string())?;
+    locate_trace(&mut c, path.parent().unwrap_or(Path::new("")))?;
+    Ok(c)
+}
+
+/// A scenario's trace file (`vehicles.trace.file`), relative to the scenario file's
+/// directory `base`, made absolute (written scenarios and split processes read the same
+/// file), and its SHA-256 filled in when the scenario does not give one: the trace's
+/// content is part of the scenario.
+pub fn locate_trace(c: &mut Config, base: &Path) -> Result<(), ConfigError> {
+    use sha2::Digest;
+    let t = &mut c.vehicles.trace;
+    if t.file.is_empty() {
+        return Ok(());
+    }
+    let io = |path: &Path, why: String| ConfigError::Io { path: path.display().to_string(), why };
+    let p = base.join(&t.file);
+    let p = std::path::absolute(&p).map_err(|e| io(&p, e.to_string()))?;
+    if t.sha256.is_empty() {
+        let mut f =
+            std::fs::File::open(&p).map_err(|e| io(&p, format!("cannot read the trace (vehicles.trace.file): {e}")))?;
+        let mut h = sha2::Sha256::new();
+        std::io::copy(&mut f, &mut h).map_err(|e| io(&p, format!("cannot read the trace: {e}")))?;
+        t.sha256 = crate::inputs::to_hex(&h.finalize());
+    }
+    t.file = p.display().to_string();
+    Ok(())
 }

@@ -291,7 +291,10 @@ pub fn apply_variant(c: &mut Config, variant: &str) {
 /// points with the same digest are the same experiment.
 pub fn scenario_digest(c: &Config) -> String {
     use sha2::Digest;
-    let text = toml::to_string(c).expect("a scenario serialises");
+    // A trace is identified by its content (`vehicles.trace.sha256`), not where it lies.
+    let mut c = c.clone();
+    c.vehicles.trace.file.clear();
+    let text = toml::to_string(&c).expect("a scenario serialises");
     let mut h = sha2::Sha256::new();
     h.update(concat!("v2x-emu ", env!("CARGO_PKG_VERSION"), "\n").as_bytes());
     h.update(text.as_bytes());

@@ -123,6 +123,14 @@ impl ChannelEngine {
                 links.mw[j] = tx_mw * gain * prop.fade(d, &mut rng);
             }
         }
+        if let Some(trace) = &self.sc.trace {
+            // A trace vehicle hears a frame only if it entered before it starts.
+            for (m, v) in links.mw.iter_mut().zip(&trace.index.vehicles) {
+                if !(v.first < t && t <= v.last) {
+                    *m = 0.0;
+                }
+            }
+        }
         links.mw[iu] = 0.0;
         links.distance_m[iu] = 0.0;
         links.los[iu] = true;
@@ -317,8 +325,9 @@ impl ChannelEngine {
         let vehicles = self.sc.vehicles as usize;
         let Links { mw, distance_m, los, outcome, sinr, sci } = &mut f.links;
         let sps = grant.zip(self.sps);
+        let gone = |j: usize| self.sc.trace_vehicle(j as NodeId).is_some_and(|v| t > v.last);
         for j in 0..mw.len() {
-            if j == tx || self.down[j] {
+            if j == tx || self.down[j] || gone(j) {
                 continue;
             }
             if sps.is_none() && outcome[j] == RxOutcome::BelowSnr {
@@ -404,7 +413,20 @@ impl ChannelEngine {
                 ));
             }
         }
-        self.metrics.on_frame_end(&f.req.frame, f.tx, distance_m, outcome, &self.down, f.start, t);
+        match &self.sc.trace {
+            Some(trace) => {
+                // Trace vehicles absent over the frame are no receivers of it.
+                let mut skip = std::mem::take(&mut self.skip);
+                skip.clear();
+                skip.extend_from_slice(&self.down);
+                for (j, v) in trace.index.vehicles.iter().enumerate() {
+                    skip[j] |= !(v.first < f.start && t <= v.last);
+                }
+                self.metrics.on_frame_end(&f.req.frame, f.tx, distance_m, outcome, &skip, f.start, t);
+                self.skip = skip;
+            }
+            None => self.metrics.on_frame_end(&f.req.frame, f.tx, distance_m, outcome, &self.down, f.start, t),
+        }
         self.link_pool.push(f.links);
     }
 

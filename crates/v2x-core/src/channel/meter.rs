@@ -54,7 +54,7 @@ impl ChannelEngine {
                     busy += end.saturating_since(d.since[j]).as_nanos();
                     d.since[j] = end;
                 }
-                if !self.down[j] {
+                if !self.down[j] && self.sc.present(j as NodeId, end) {
                     let cbr = (busy as f64 / w as f64).min(1.0);
                     self.out.push((j as NodeId, Downlink::Cbr { t: end, cbr }));
                 }

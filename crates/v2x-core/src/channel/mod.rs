@@ -52,6 +52,16 @@ pub enum UplinkError {
     /// The sender was marked down (lost) earlier in the run.
     #[error("node {0} is down")]
     Down(NodeId),
+    /// A trace vehicle spoke while it is not in the trace.
+    #[error("node {node} is absent now: it is in the trace from {first} to {last}")]
+    Absent {
+        /// Sender.
+        node: NodeId,
+        /// Its first trace instant.
+        first: SimTime,
+        /// Its last trace instant.
+        last: SimTime,
+    },
     /// A field is outside its allowed range.
     #[error("node {node}: field `{field}` = {value} is out of range ({allowed})")]
     OutOfRange {
@@ -222,6 +232,8 @@ pub struct ChannelEngine {
     changed: Vec<u32>,
     /// Nodes marked down: their radio is silent and they receive nothing.
     down: Vec<bool>,
+    /// Scratch: the receivers a frame's metrics skip (down, or absent from the trace).
+    skip: Vec<bool>,
     /// Evaluate links on this pool from this many nodes on (None: in the calling thread).
     parallel: Option<(Arc<dyn LinkPool>, usize)>,
     /// Ground-truth metrics.
@@ -285,6 +297,7 @@ impl ChannelEngine {
             starting: vec![false; n],
             changed: Vec::new(),
             down: vec![false; n],
+            skip: Vec::new(),
             parallel: LINK_POOL.read().ok().and_then(|p| p.clone()).map(|p| (p, PARALLEL_MIN_NODES)),
             stats: EngineStats::default(),
             inputs: Vec::new(),

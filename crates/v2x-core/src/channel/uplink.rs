@@ -91,6 +91,9 @@ impl ChannelEngine {
         if self.down[from as usize] {
             return Err(UplinkError::Down(from));
         }
+        if let Some(v) = self.sc.trace_vehicle(from).filter(|v| !v.present(self.now)) {
+            return Err(UplinkError::Absent { node: from, first: v.first, last: v.last });
+        }
         let bad = |field: &'static str, value: String, allowed: &'static str| {
             Err(UplinkError::OutOfRange { node: from, field, value, allowed })
         };
@@ -224,7 +227,7 @@ impl ChannelEngine {
         }
         self.ensure_positions(now);
         let inside = (0..sc.vehicles)
-            .filter(|&j| j != origin && !self.down[j as usize])
+            .filter(|&j| j != origin && !self.down[j as usize] && sc.present_over(j, now, now))
             .filter(|&j| ev.covers(self.positions[j as usize].0, self.positions[j as usize].1));
         let r = &mut self.metrics.denm[e];
         r.t0 = Some(now);

@@ -40,7 +40,7 @@ pub use rate::{
 pub use relay::RelayConfig;
 pub use rsus::{RsuConfig, RsuCwMode};
 pub use vehicles::{
-    valid_ros_name, BoundaryRule, ExternalConfig, ExternalVehicle, MobilityModel, PoseType, VehicleConfig,
+    valid_ros_name, BoundaryRule, ExternalConfig, ExternalVehicle, MobilityModel, PoseType, TraceConfig, VehicleConfig,
     MAX_AIR_BYTES,
 };
 
@@ -129,6 +129,10 @@ impl Default for Config {
 /// 16 bytes per node pair (8 192 nodes: 537 MB).
 pub const MAX_CORRELATED_NODES: u32 = 8192;
 
+/// On a trace, config positions (RSUs, events) are checked against this distance from
+/// the trace frame's origin; the scenario then checks them against the trace's extent [m].
+pub const TRACE_FRAME_LIMIT_M: f64 = 1e7;
+
 /// The shipped presets, by name.
 pub const PRESETS: &[(&str, &str)] = &[
     ("paper-250m", include_str!("../../../../config/paper-250m.toml")),
@@ -144,7 +148,12 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("cv2x-sps", include_str!("../../../../config/cv2x-sps.toml")),
     ("first-version", include_str!("../../../../config/first-version.toml")),
     ("external-demo", include_str!("../../../../config/external-demo.toml")),
+    ("sumo-spider-250", include_str!("../../../../config/sumo-spider-250.toml")),
 ];
+
+/// The directory of the shipped presets in the source tree: a preset's trace file is
+/// relative to it.
+pub const PRESET_DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../config");
 
 impl Config {
     /// Parse TOML text; `origin` names the source in errors.
@@ -154,11 +163,17 @@ impl Config {
     }
 
     /// A shipped preset by name (see [`PRESETS`]).
+    /// A preset's trace file is relative to [`PRESET_DIR`].
     pub fn preset(name: &str) -> Option<Config> {
-        PRESETS
+        let mut c = PRESETS
             .iter()
             .find(|(n, _)| *n == name)
-            .map(|(n, text)| Config::from_toml_str(text, n).expect("shipped presets parse"))
+            .map(|(n, text)| Config::from_toml_str(text, n).expect("shipped presets parse"))?;
+        let f = &mut c.vehicles.trace.file;
+        if !f.is_empty() && !f.starts_with('/') {
+            *f = format!("{PRESET_DIR}/{f}");
+        }
+        Some(c)
     }
 
     /// Why a valid config would measure no (beacon, receiver) pair at all, if it would:
@@ -217,13 +232,24 @@ impl Config {
         within("metrics.deadline_s", self.metrics.deadline_s, 0.001, 3600.0)?;
 
         self.area.validate()?;
-        self.vehicles.validate(self.area.radius_m)?;
+        // On a trace, positions are in the trace's frame: the scenario checks them
+        // against its extent.
+        let trace = self.vehicles.mobility == MobilityModel::SumoTrace;
+        let radius_m = if trace { TRACE_FRAME_LIMIT_M } else { self.area.radius_m };
+        self.vehicles.validate(radius_m)?;
         self.external.validate()?;
         // The MAC's windows first: the RSUs' fixed window is checked against cw_max.
         self.mac.validate_windows()?;
-        self.rsus.validate(self.area.radius_m, self.mac.cw_max)?;
+        self.rsus.validate(radius_m, self.mac.cw_max)?;
         self.phy.validate()?;
         self.propagation.validate()?;
+        if trace && self.propagation.los_model == LosModel::SameStreet {
+            return Err(range_err(
+                "propagation.los_model",
+                "\"same-street\"",
+                "the same-street rule needs the Manhattan grid; on a trace use \"tr37885\" (distance-based), \"always-los\" or \"always-nlos\"",
+            ));
+        }
         self.mac.validate()?;
         self.relay.validate()?;
         self.rate_game.validate(self.mechanisms.rate_game)?;
@@ -252,7 +278,7 @@ impl Config {
             }
             let names = self.node_names();
             for (i, e) in self.events.iter().enumerate() {
-                e.validate(i, self.duration_s, self.area.radius_m, &names)?;
+                e.validate(i, self.duration_s, radius_m, &names)?;
             }
         }
         let nodes = self.vehicles.count + self.rsus.count;

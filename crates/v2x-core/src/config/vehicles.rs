@@ -13,6 +13,9 @@ pub enum MobilityModel {
     Manhattan,
     /// Fixed explicit positions (`vehicles.positions`), zero velocity.
     Static,
+    /// Driven by a SUMO floating-car-data trace (`[vehicles.trace]`): the trace gives
+    /// the vehicles, each present from its first instant to its last.
+    SumoTrace,
     /// Not a model of the emulated vehicles: external vehicles are listed in
     /// `[[vehicles.external]]` (refused with a pointer there).
     External,
@@ -58,6 +61,34 @@ pub struct VehicleConfig {
     /// Vehicles driven by a real ROS 2 stack, after the `count` emulated ones: their
     /// kinematics come from a pose topic, their MAC and games run in the emulator.
     pub external: Vec<ExternalVehicle>,
+    /// The trace of `mobility = "sumo-trace"` (left out of written scenarios otherwise).
+    #[serde(skip_serializing_if = "TraceConfig::is_unset")]
+    pub trace: TraceConfig,
+}
+
+/// `[vehicles.trace]`: a SUMO floating-car-data trace (`sumo --fcd-output`) as the
+/// vehicles' mobility. Positions are SUMO's x/y in metres (the front bumper, unless SUMO
+/// was told otherwise), linearly interpolated between steps.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TraceConfig {
+    /// The FCD file, relative to the scenario file (written scenarios hold it relative
+    /// to the directory the run started in, or absolute).
+    pub file: String,
+    /// The file's SHA-256, lower-case hex: filled in when the scenario is read, so a
+    /// changed trace is a changed scenario (and a replay with another file is refused).
+    #[serde(skip_serializing_if = "String::is_empty")]
+    pub sha256: String,
+    /// The trace instant that is simulated time 0 [s] (absent: the trace's first).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub begin_s: Option<f64>,
+}
+
+impl TraceConfig {
+    /// No trace configured.
+    pub fn is_unset(&self) -> bool {
+        *self == TraceConfig::default()
+    }
 }
 
 impl Default for VehicleConfig {
@@ -75,6 +106,7 @@ impl Default for VehicleConfig {
             boundary: BoundaryRule::Reflect,
             tx_power_dbm: 20.0,
             external: Vec::new(),
+            trace: TraceConfig::default(),
         }
     }
 }
@@ -109,6 +141,30 @@ impl VehicleConfig {
                 }
                 check_positions("vehicles.positions", &v.positions, radius_m)?;
             }
+            MobilityModel::SumoTrace => {
+                if v.trace.file.is_empty() {
+                    return Err(range_err(
+                        "vehicles.trace.file",
+                        "\"\"",
+                        "mobility = \"sumo-trace\" needs a SUMO FCD file (sumo --fcd-output)",
+                    ));
+                }
+                if !v.positions.is_empty() {
+                    return Err(range_err(
+                        "vehicles.positions",
+                        format!("{} entries", v.positions.len()),
+                        "positions are only allowed with vehicles.mobility = \"static\"",
+                    ));
+                }
+                if let Some(b) = v.trace.begin_s {
+                    within("vehicles.trace.begin_s", b, -1e9, 1e9)?;
+                }
+                if !v.trace.sha256.is_empty()
+                    && (v.trace.sha256.len() != 64 || !v.trace.sha256.bytes().all(|b| b.is_ascii_hexdigit()))
+                {
+                    return Err(range_err("vehicles.trace.sha256", &v.trace.sha256, "64 hexadecimal digits"));
+                }
+            }
             MobilityModel::Manhattan => {
                 if !v.positions.is_empty() {
                     return Err(range_err(
@@ -122,9 +178,16 @@ impl VehicleConfig {
                 return Err(range_err(
                     "vehicles.mobility",
                     "\"external\"",
-                    "the emulated vehicles move by \"manhattan\" or \"static\"; vehicles driven by a ROS 2 stack are listed in [[vehicles.external]], beside them",
+                    "the emulated vehicles move by \"manhattan\", \"static\" or \"sumo-trace\"; vehicles driven by a ROS 2 stack are listed in [[vehicles.external]], beside them",
                 ))
             }
+        }
+        if v.mobility != MobilityModel::SumoTrace && !v.trace.is_unset() {
+            return Err(range_err(
+                "vehicles.trace",
+                format!("{:?}", v.trace.file),
+                "a trace is only read with vehicles.mobility = \"sumo-trace\"",
+            ));
         }
         let mut names = std::collections::BTreeSet::new();
         for (i, e) in v.external.iter().enumerate() {

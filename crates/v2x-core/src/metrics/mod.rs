@@ -189,6 +189,11 @@ pub struct Metrics {
     generated_in_window: u64,
     anomalies: u64,
     down: Vec<bool>,
+    /// Trace vehicles' presence, [first, last] instants (empty without a trace).
+    presence: Vec<(SimTime, SimTime)>,
+    /// Vehicle-seconds present over [warmup, end) [s] (all vehicles all the time
+    /// without a trace).
+    vehicle_seconds: f64,
     emulated: u32,
     stale_after: SimDuration,
     external: Vec<ExternalCounts>,
@@ -266,11 +271,31 @@ impl Metrics {
             generated_in_window: 0,
             anomalies: 0,
             down: vec![false; v],
+            presence: sc
+                .trace
+                .as_ref()
+                .map(|t| t.index.vehicles.iter().map(|v| (v.first, v.last)).collect())
+                .unwrap_or_default(),
+            vehicle_seconds: {
+                let span = |a: SimTime, b: SimTime| b.min(sc.end).saturating_since(a.max(sc.warmup)).as_secs_f64();
+                match &sc.trace {
+                    Some(t) => {
+                        let traced: f64 = t.index.vehicles.iter().map(|v| span(v.first, v.last)).sum();
+                        traced + f64::from(sc.vehicles - sc.emulated) * span(sc.warmup, sc.end)
+                    }
+                    None => f64::from(sc.vehicles) * span(sc.warmup, sc.end),
+                }
+            },
             emulated: sc.emulated,
             stale_after: sc.external.stale_after,
             external: vec![ExternalCounts::default(); (sc.vehicles - sc.emulated) as usize],
             denm: vec![denm::EventReach::default(); sc.events.len()],
         }
+    }
+
+    /// When node `j` exists: [first, last] for a trace vehicle, always otherwise.
+    pub(crate) fn presence_of(&self, j: NodeId) -> (SimTime, SimTime) {
+        self.presence.get(j as usize).copied().unwrap_or((SimTime::ZERO, SimTime::MAX))
     }
 
     fn external_of(&mut self, node: NodeId) -> Option<&mut ExternalCounts> {
@@ -323,7 +348,9 @@ impl Metrics {
             self.anomalies += 1;
             return;
         }
-        let evaluated = g >= self.warmup && g + self.deadline <= self.end;
+        // A trace vehicle's beacon is evaluated if it stays over the whole deadline.
+        let stays = |j: usize| self.presence.get(j).is_none_or(|&(a, b)| a <= g && g + self.deadline <= b);
+        let evaluated = g >= self.warmup && g + self.deadline <= self.end && stays(s as usize);
         if g >= self.warmup && g < self.end {
             self.generated_in_window += 1;
         }
@@ -334,12 +361,17 @@ impl Metrics {
             for (j, _) in self.down.iter().enumerate().filter(|(j, d)| **d && *j != s as usize) {
                 pairs[j] = 0;
             }
+            // Trace vehicles absent at any instant of [g, g + deadline] are no intended
+            // receivers.
+            for (j, _) in self.presence.iter().enumerate().filter(|&(j, _)| !stays(j)) {
+                pairs[j] = 0;
+            }
             if let Some(range) = self.awareness_m {
                 let (xs, ys) = positions[s as usize];
                 let range2 = range * range;
                 for (j, &(x, y)) in positions.iter().take(v).enumerate() {
                     let (dx, dy) = (x - xs, y - ys);
-                    if j != s as usize && !self.down[j] && dx * dx + dy * dy <= range2 {
+                    if pairs[j] != 0 && dx * dx + dy * dy <= range2 {
                         pairs[j] |= IN_RANGE;
                     }
                 }
@@ -564,11 +596,13 @@ impl Metrics {
 
     /// Carrier sense at node `j` changed at `t`.
     pub fn on_busy(&mut self, j: NodeId, t: SimTime, busy: bool) {
+        // A trace vehicle's radio counts only while it is present.
+        let (a, b) = self.presence_of(j);
         let m = &mut self.busy[j as usize];
         if busy {
             m.since = Some(t);
         } else if let Some(s) = m.since.take() {
-            add_busy(m, s, t, self.warmup, self.end, self.cbr_window);
+            add_busy(m, s.max(a), t.min(b).max(s.max(a)), self.warmup, self.end, self.cbr_window);
         }
     }
 
@@ -594,9 +628,10 @@ impl Metrics {
     pub fn finish(&mut self, end: SimTime) {
         self.end = self.end.min(end);
         let end = self.end;
-        for m in &mut self.busy {
+        let presence: Vec<(SimTime, SimTime)> = (0..self.busy.len() as NodeId).map(|j| self.presence_of(j)).collect();
+        for (m, &(a, b)) in self.busy.iter_mut().zip(&presence) {
             if let Some(s) = m.since.take() {
-                add_busy(m, s, end, self.warmup, self.end, self.cbr_window);
+                add_busy(m, s.max(a), end.min(b).max(s.max(a)), self.warmup, self.end, self.cbr_window);
                 m.since = Some(end);
             }
         }

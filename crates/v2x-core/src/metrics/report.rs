@@ -251,7 +251,9 @@ impl Metrics {
 
     /// CBR of one node over [warmup, end) (None for an unknown id or an empty span).
     pub fn cbr_at(&self, node: NodeId) -> Option<f64> {
-        let span = self.end.saturating_since(self.warmup).as_nanos();
+        // A trace vehicle: over the part of [warmup, end] it is present.
+        let (a, b) = self.presence_of(node);
+        let span = self.end.min(b).saturating_since(self.warmup.max(a)).as_nanos();
         let m = self.busy.get(node as usize)?;
         (span > 0).then(|| m.total_ns as f64 / span as f64)
     }
@@ -269,11 +271,20 @@ impl Metrics {
     pub fn cbr_window_stats(&self) -> Option<(f64, f64)> {
         let w = self.cbr_window.as_nanos().max(1) as f64;
         let range = self.full_windows();
+        let wn = self.cbr_window.as_nanos().max(1);
+        // A trace vehicle's windows while it is present throughout.
+        let whole = |j: usize, k: usize| {
+            let (a, b) = self.presence_of(j as NodeId);
+            a.as_nanos() <= k as u64 * wn && (k as u64 + 1) * wn <= b.as_nanos()
+        };
         let mut xs: Vec<u64> = self
             .busy
             .iter()
             .take(self.vehicles as usize)
-            .flat_map(|m| range.clone().map(|k| m.windows.get(k).copied().unwrap_or(0)))
+            .enumerate()
+            .flat_map(|(j, m)| {
+                range.clone().filter(move |&k| whole(j, k)).map(|k| m.windows.get(k).copied().unwrap_or(0))
+            })
             .collect();
         if xs.is_empty() {
             return None;
@@ -289,21 +300,38 @@ impl Metrics {
         let v = self.vehicles as usize;
         let w = self.cbr_window.as_nanos().max(1) as f64;
         let n = (self.end.as_nanos() / self.cbr_window.as_nanos().max(1)) as usize;
+        let wn = self.cbr_window.as_nanos().max(1);
         (0..n)
             .map(|k| {
-                self.busy.iter().take(v).map(|m| m.windows.get(k).copied().unwrap_or(0) as f64 / w).sum::<f64>()
-                    / v.max(1) as f64
+                if self.presence.is_empty() {
+                    return self
+                        .busy
+                        .iter()
+                        .take(v)
+                        .map(|m| m.windows.get(k).copied().unwrap_or(0) as f64 / w)
+                        .sum::<f64>()
+                        / v.max(1) as f64;
+                }
+                // On a trace: the vehicles present over the whole window.
+                let (mut sum, mut count) = (0.0, 0usize);
+                for (j, m) in self.busy.iter().take(v).enumerate() {
+                    let (a, b) = self.presence_of(j as NodeId);
+                    if a.as_nanos() <= k as u64 * wn && (k as u64 + 1) * wn <= b.as_nanos() {
+                        sum += m.windows.get(k).copied().unwrap_or(0) as f64 / w;
+                        count += 1;
+                    }
+                }
+                sum / count.max(1) as f64
             })
             .collect()
     }
 
     /// Beacons generated per vehicle per second over [warmup, end) [Hz].
     pub fn mean_beacon_rate_hz(&self) -> f64 {
-        let span = self.end.saturating_since(self.warmup).as_secs_f64();
-        if self.vehicles == 0 || span <= 0.0 {
+        if self.vehicle_seconds <= 0.0 {
             return 0.0;
         }
-        self.generated_in_window as f64 / (f64::from(self.vehicles) * span)
+        self.generated_in_window as f64 / self.vehicle_seconds
     }
 
     /// Mean of the RSU power samples taken at or after warmup [dBm] (None without RSUs).

@@ -23,6 +23,8 @@ use rand_chacha::ChaCha8Rng;
 use std::collections::VecDeque;
 use std::sync::Arc;
 
+mod presence;
+
 /// Where a vehicle's motion comes from.
 #[derive(Debug, Clone)]
 enum Motion {
@@ -35,6 +37,9 @@ enum Motion {
         /// Whether a pose has been applied yet.
         posed: bool,
     },
+    /// A trace's samples (`vehicles.mobility = "sumo-trace"`): dormant before its first
+    /// instant, gone after its last.
+    Trace(Box<presence::TraceMotion>),
 }
 
 /// The payload frame a vehicle has handed to the channel.
@@ -155,6 +160,9 @@ impl Vehicle {
                 Motion::External { next_poll: SimTime::ZERO + sc.external.poll, posed: false },
                 Kinematics::fixed(0.0, 0.0),
             ),
+            _ if sc.trace_vehicle(id).is_some() => {
+                (Motion::Trace(Box::new(presence::TraceMotion::new(&sc, id))), Kinematics::fixed(0.0, 0.0))
+            }
             Some(ps) => {
                 let (x, y) = ps[id as usize];
                 (Motion::Static, Kinematics::fixed(x, y))
@@ -230,8 +238,8 @@ impl Vehicle {
                     air_bytes: *air_bytes,
                     x_m,
                     y_m,
-                    speed_mps: self.kin.speed_mps(),
-                    heading_rad: self.kin.heading_rad(),
+                    speed_mps: self.speed_mps(),
+                    heading_rad: self.heading_rad(),
                 };
                 self.next_payload += 1;
                 self.payloads.push_back((frame, data.clone()));
@@ -339,15 +347,16 @@ impl Vehicle {
     /// Where the vehicle is and which way it goes, for the CAM rules and its contents.
     fn cam_motion(&mut self, now: SimTime) -> CamMotion {
         let (x_m, y_m) = self.kin.position_at(now);
-        let speed_mps = self.kin.speed_mps();
+        let speed_mps = self.speed_mps();
+        let moving_heading = self.heading_rad();
         let heading_rad = match self.cam.as_mut() {
             // A standing vehicle keeps the heading it last moved in.
             Some(c) if speed_mps < 1e-3 => c.1,
             Some(c) => {
-                c.1 = self.kin.heading_rad();
+                c.1 = moving_heading;
                 c.1
             }
-            None => self.kin.heading_rad(),
+            None => self.heading_rad(),
         };
         CamMotion { x_m, y_m, speed_mps, heading_rad }
     }
@@ -403,8 +412,8 @@ impl Vehicle {
             air_bytes,
             x_m,
             y_m,
-            speed_mps: self.kin.speed_mps(),
-            heading_rad: self.kin.heading_rad(),
+            speed_mps: self.speed_mps(),
+            heading_rad: self.heading_rad(),
         };
         self.out.push_back(Uplink::Generated { msg_id, gen_time: now });
         self.last_gen = Some(now);
@@ -547,6 +556,7 @@ impl Vehicle {
             Motion::Manhattan(m) => Some(m.next_event()),
             Motion::Static => None,
             Motion::External { next_poll, .. } => Some(*next_poll),
+            Motion::Trace(m) => m.next_event(),
         }
     }
 }
@@ -557,6 +567,43 @@ impl NodeMachine for Vehicle {
     }
 
     fn start(&mut self, now: SimTime) {
+        if !self.trace_start(now) {
+            self.begin(now);
+        }
+    }
+
+    fn handle_downlink(&mut self, d: &Downlink) {
+        if self.is_gone() {
+            return;
+        }
+        self.on_downlink(d);
+    }
+
+    fn handle_step(&mut self, now: SimTime) {
+        if self.is_gone() {
+            return;
+        }
+        self.step(now);
+        if self.trace_leave_due(now) {
+            self.trace_leave(now);
+        }
+    }
+
+    fn poll_uplink(&mut self) -> Option<Uplink> {
+        self.out.pop_front()
+    }
+
+    fn ready(&self) -> Ready {
+        match self.presence_ready() {
+            Some(r) => r,
+            None => self.active_ready(),
+        }
+    }
+}
+
+impl Vehicle {
+    /// Start the vehicle's life at `now`: at time zero, or when a trace vehicle enters.
+    fn begin(&mut self, now: SimTime) {
         if !self.is_external() {
             // An external vehicle reported its first pose when it was applied.
             self.out.push_back(Uplink::Kinematics(self.kin));
@@ -565,7 +612,10 @@ impl NodeMachine for Vehicle {
         let period = self.sc.cam.as_ref().map_or_else(|| interval(self.rate_hz), |r| r.check);
         let offset = self.rng.random::<f64>() * period.as_secs_f64();
         self.next_gen = now + SimDuration::from_secs_f64(offset);
-        self.next_state = now;
+        // State samples on the grid of the state interval (a trace vehicle enters
+        // between two samples).
+        let every = self.sc.state_interval.as_nanos().max(1);
+        self.next_state = SimTime(now.as_nanos().div_ceil(every) * every);
         self.next_rate_update = match (&self.policy, rate_clock(&self.policy, &self.sc)) {
             (RatePolicy::Game(_), Some((interval, _))) => Some(match self.sc.game_clock {
                 // Games at phase + k·interval, k >= 1: the first has a full N_est window.
@@ -582,7 +632,7 @@ impl NodeMachine for Vehicle {
         };
     }
 
-    fn handle_downlink(&mut self, d: &Downlink) {
+    fn on_downlink(&mut self, d: &Downlink) {
         match *d {
             Downlink::TxStarted { req_id, t } => {
                 if let Some(s) = self.service.as_mut().filter(|s| s.req_id == req_id) {
@@ -633,7 +683,7 @@ impl NodeMachine for Vehicle {
         }
     }
 
-    fn handle_step(&mut self, now: SimTime) {
+    fn step(&mut self, now: SimTime) {
         if !self.denm_out.is_empty() {
             // DENMs decoded this instant go out as soon as the radio is free.
             self.payloads.extend(std::mem::take(&mut self.denm_out));
@@ -651,6 +701,7 @@ impl NodeMachine for Vehicle {
                     // Inputs of this instant were applied before the step.
                     Motion::External { next_poll, .. } => *next_poll += self.sc.external.poll,
                     Motion::Static => {}
+                    Motion::Trace(_) => self.trace_motion(now),
                 }
             } else if self.next_rate_update.is_some_and(|t| t <= now) {
                 let n = self.density.count(now);
@@ -693,7 +744,7 @@ impl NodeMachine for Vehicle {
                 self.on_ack_timeout(now);
             } else if self.denm.as_ref().and_then(|a| a.next_event()).is_some_and(|t| t <= now) {
                 let (x_m, y_m) = self.kin.position_at(now);
-                let here = Here { x_m, y_m, speed_mps: self.kin.speed_mps(), heading_rad: self.kin.heading_rad() };
+                let here = Here { x_m, y_m, speed_mps: self.speed_mps(), heading_rad: self.heading_rad() };
                 let sc = Arc::clone(&self.sc);
                 if let Some(a) = self.denm.as_mut() {
                     self.payloads.extend(a.originate(&sc, now, here));
@@ -709,11 +760,7 @@ impl NodeMachine for Vehicle {
         }
     }
 
-    fn poll_uplink(&mut self) -> Option<Uplink> {
-        self.out.pop_front()
-    }
-
-    fn ready(&self) -> Ready {
+    fn active_ready(&self) -> Ready {
         let mut next = self.next_gen;
         let denm = self.denm.as_ref().and_then(|a| a.next_event());
         for t in [self.motion_event(), self.next_rate_update, self.ack_deadline(), denm].into_iter().flatten() {
