@@ -27,7 +27,8 @@ COPY crates/v2x-etsi/Cargo.toml crates/v2x-etsi/
 COPY crates/v2x-msgs/Cargo.toml crates/v2x-msgs/
 COPY crates/v2x-ros2/Cargo.toml crates/v2x-ros2/
 COPY crates/v2x-record/Cargo.toml crates/v2x-record/
-RUN for c in v2x-core v2x-etsi v2x-msgs v2x-ros2 v2x-record; do mkdir -p crates/$c/src && : > crates/$c/src/lib.rs; done \
+COPY crates/v2x-sumo/Cargo.toml crates/v2x-sumo/
+RUN for c in v2x-core v2x-etsi v2x-msgs v2x-ros2 v2x-record v2x-sumo; do mkdir -p crates/$c/src && : > crates/$c/src/lib.rs; done \
     && mkdir -p src && : > src/lib.rs && echo 'fn main() {}' > src/main.rs \
     && cargo build --release --locked --bin v2x-emu ${FEATURES:+--features $FEATURES} \
     && rm -rf crates/*/src src target/release/.fingerprint/v2x* target/release/deps/*v2x*

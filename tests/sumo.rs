@@ -291,3 +291,71 @@ fn bad_traces_are_refused_with_what_is_wrong() {
     let e = stderr(&o);
     assert!(!o.status.success() && e.contains("vehicles.count") && e.contains("2 vehicles"), "{e}");
 }
+
+/// `sumo` from the pinned wheel (`.ci/run` installs it): without it this test fails,
+/// naming it.
+fn require_sumo() {
+    let o = Command::new("sumo").arg("--version").output();
+    let v = o.map(|o| String::from_utf8_lossy(&o.stdout).into_owned()).unwrap_or_default();
+    assert!(
+        v.contains("Eclipse SUMO sumo 1.28.0"),
+        "SUMO 1.28.0 is needed (pip install eclipse-sumo==1.28.0; .ci/run installs it): `sumo --version` said {v:?}"
+    );
+}
+
+#[test]
+fn run_sumo_records_the_trace_so_the_replay_needs_no_sumo_and_sumo_failures_are_named() {
+    require_sumo();
+    let d = tempfile::tempdir().unwrap();
+    let cfg = root().join("config/sumo/spider-250/spider.sumocfg");
+    let a = d.path().join("a");
+    let o = run_direct(&a, &["--duration", "4", "--sumo", cfg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let fcd = a.join("sumo.fcd.xml");
+    assert!(std::fs::metadata(&fcd).unwrap().len() > 10_000, "the trace is in the outputs");
+    let trace = read_trace(&fcd);
+    let nodes = trace_nodes(&a);
+    assert!(nodes.len() >= 5, "{} vehicles", nodes.len());
+    assert!(trace.keys().any(|&t| t == 4000), "the trace covers the run");
+    // The replay runs without SUMO: a `sumo` that does not exist.
+    let b = d.path().join("b");
+    let o = Command::new(bin())
+        .args(["run", "--transport", "direct", "--quiet", "--replay"])
+        .arg(&a)
+        .arg("--out")
+        .arg(&b)
+        .env("PATH", "/nonexistent")
+        .env("SUMO_BINARY", "/nonexistent/sumo")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in ["timeseries.csv", "nodes.csv", "delay_cdf.csv"] {
+        assert_eq!(std::fs::read(a.join(f)).unwrap(), std::fs::read(b.join(f)).unwrap(), "{f} replays");
+    }
+    // SUMO missing, a configuration SUMO refuses, SUMO killed.
+    let fail = |env: (&str, &str), cfg: &Path, out: &str| {
+        let o = Command::new(bin())
+            .args(["run", "--transport", "direct", "--quiet", "--duration", "2", "--sumo"])
+            .arg(cfg)
+            .arg("--out")
+            .arg(d.path().join(out))
+            .env(env.0, env.1)
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "{out} should fail");
+        stderr(&o)
+    };
+    let e = fail(("SUMO_BINARY", "/nonexistent/sumo"), &cfg, "missing");
+    assert!(e.contains("SUMO is not installed") && e.contains("eclipse-sumo==1.28.0"), "{e}");
+    let bad = d.path().join("bad.sumocfg");
+    std::fs::write(&bad, "<configuration><input><net-file value=\"nowhere.net.xml\"/></input></configuration>\n")
+        .unwrap();
+    let e = fail(("V2X_UNUSED", ""), &bad, "bad");
+    assert!(e.contains("SUMO failed on") && e.contains("bad.sumocfg") && e.contains("exit status"), "{e}");
+    let killer = d.path().join("killed-sumo");
+    std::fs::write(&killer, "#!/bin/sh\nif [ \"$1\" = --version ]; then exec sumo --version; fi\nkill -9 $$\n")
+        .unwrap();
+    std::fs::set_permissions(&killer, std::os::unix::fs::PermissionsExt::from_mode(0o755)).unwrap();
+    let e = fail(("SUMO_BINARY", killer.to_str().unwrap()), &cfg, "killed");
+    assert!(e.contains("killed by signal 9"), "{e}");
+}

@@ -13,6 +13,32 @@ use v2x_core::scenario::Scenario;
 use v2x_emu::lab::output::{write_outputs, Summary};
 use v2x_ros2::{self as ros2};
 
+/// The scenario with its vehicles driven by SUMO's trace of `cfg`, which SUMO writes
+/// into the run's output directory (`sumo.fcd.xml`).
+fn with_sumo(
+    mut config: v2x_core::config::Config,
+    cfg: &std::path::Path,
+    out: Option<&std::path::Path>,
+) -> Result<v2x_core::config::Config> {
+    let Some(out) = out else {
+        bail!("--sumo records SUMO's trace into the run's outputs: give --out DIR");
+    };
+    if !config.vehicles.external.is_empty() {
+        bail!("--sumo: SUMO runs before the emulation, so an external vehicle cannot drive on its roads yet (no TraCI lock step)");
+    }
+    v2x_emu::lab::output::prepare_dir(out)?;
+    let fcd = out.join("sumo.fcd.xml");
+    eprintln!("running SUMO on {} for {} s ...", cfg.display(), config.duration_s);
+    v2x_sumo::launch::record_trace(cfg, &fcd, config.duration_s, 0.1)?;
+    config.vehicles.mobility = v2x_core::config::MobilityModel::SumoTrace;
+    config.vehicles.count = 0;
+    config.vehicles.positions.clear();
+    config.vehicles.trace =
+        v2x_core::config::TraceConfig { file: fcd.display().to_string(), sha256: String::new(), begin_s: None };
+    v2x_record::files::locate_trace(&mut config, std::path::Path::new(""))?;
+    Ok(config)
+}
+
 #[derive(Args)]
 pub(crate) struct RunArgs {
     #[command(flatten)]
@@ -32,6 +58,11 @@ pub(crate) struct RunArgs {
     /// external_inputs.jsonl (with --replay, default DIR/replay).
     #[arg(long)]
     pub(crate) out: Option<PathBuf>,
+    /// Drive the vehicles with SUMO: run the pinned `sumo` on this .sumocfg over the
+    /// run's span (100 ms steps), record its trace into the outputs (sumo.fcd.xml), and
+    /// run on it (vehicles.mobility = "sumo-trace"). SUMO runs first, not in lock step.
+    #[arg(long, value_name = "SUMOCFG", conflicts_with = "replay")]
+    pub(crate) sumo: Option<PathBuf>,
     /// Replay a recorded run (the --out directory of a run: its scenario.toml and
     /// external_inputs.jsonl) on the direct transport, and check that the outputs are
     /// the recorded ones.
@@ -61,7 +92,10 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
     if let Some(dir) = &a.replay {
         return cmd_replay(dir, &a);
     }
-    let config = a.scenario.load()?;
+    let mut config = a.scenario.load()?;
+    if let Some(cfg) = &a.sumo {
+        config = with_sumo(config, cfg, a.out.as_deref())?;
+    }
     let sc = Arc::new(Scenario::new(&config)?);
     let hosting = match a.transport {
         TransportArg::Direct => v2x_core::budget::Hosting::Direct,

@@ -30,22 +30,6 @@ pub struct FcdError {
     pub what: String,
 }
 
-/// A reader that hashes what it reads.
-struct Hashing<R> {
-    inner: R,
-    hash: Sha256,
-    bytes: u64,
-}
-
-impl<R: Read> Read for Hashing<R> {
-    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
-        let n = self.inner.read(buf)?;
-        self.hash.update(&buf[..n]);
-        self.bytes += n as u64;
-        Ok(n)
-    }
-}
-
 /// One `<vehicle>` of a step.
 struct Raw {
     id: String,
@@ -58,7 +42,7 @@ struct Raw {
 /// The XML events of an FCD file: steps with their vehicles.
 struct Parser {
     file: String,
-    xml: quick_xml::Reader<BufReader<Hashing<std::fs::File>>>,
+    xml: quick_xml::Reader<BufReader<Box<dyn Read + Send>>>,
     buf: Vec<u8>,
     /// Inside `<fcd-export>`.
     root: bool,
@@ -104,8 +88,13 @@ impl Parser {
             return Err(err(format!("{} bytes: a trace is at most {} GiB", meta.len(), MAX_TRACE_BYTES >> 30)));
         }
         let f = std::fs::File::open(path).map_err(|e| err(format!("cannot read the trace: {e}")))?;
-        let hashing = Hashing { inner: f, hash: Sha256::new(), bytes: 0 };
-        let mut xml = quick_xml::Reader::from_reader(BufReader::with_capacity(1 << 16, hashing));
+        // SUMO writes a gzipped trace when its name ends in .gz.
+        let raw: Box<dyn Read + Send> = if Path::new(path).extension().is_some_and(|e| e.eq_ignore_ascii_case("gz")) {
+            Box::new(flate2::read::MultiGzDecoder::new(f))
+        } else {
+            Box::new(f)
+        };
+        let mut xml = quick_xml::Reader::from_reader(BufReader::with_capacity(1 << 16, raw));
         xml.config_mut().trim_text(true);
         Ok(Parser { file: path.to_string(), xml, buf: Vec::new(), root: false, done: false })
     }
@@ -211,14 +200,14 @@ impl Parser {
         Ok(Raw { id, x_m, y_m, angle_deg, speed_mps })
     }
 
-    /// The file's SHA-256 so far (all of it after the last step).
-    fn sha256(&mut self) -> String {
-        let h = self.xml.get_mut().get_mut().hash.clone();
-        to_hex(&h.finalize())
+    /// The file's SHA-256 (of its bytes as stored, compressed or not).
+    fn sha256(&self) -> Result<String, FcdError> {
+        file_sha256(Path::new(&self.file))
+            .map_err(|e| FcdError { file: self.file.clone(), what: format!("cannot read the trace: {e}") })
     }
 
-    /// Drain the rest of the file (after `</fcd-export>`: comments, white space) so the
-    /// digest covers it whole.
+    /// Read the rest of the file (after `</fcd-export>`: comments, white space): a
+    /// gzipped trace is checked to its end.
     fn finish(&mut self) -> Result<(), FcdError> {
         let file = self.file.clone();
         let r = self.xml.get_mut();
@@ -385,7 +374,7 @@ pub fn index(req: &TraceRequest) -> Result<(TraceIndex, HashMap<String, NodeId>)
     if !extent[0].is_finite() {
         extent = [0.0; 4];
     }
-    let sha256 = p.sha256();
+    let sha256 = p.sha256()?;
     if !req.sha256.is_empty() && !req.sha256.eq_ignore_ascii_case(&sha256) {
         return Err(FcdError {
             file: req.file.clone(),
@@ -442,7 +431,7 @@ impl StepSource for Steps {
         loop {
             let Some((t, vs)) = self.p.next_step().map_err(|e| e.to_string())? else {
                 self.p.finish().map_err(|e| e.to_string())?;
-                let now = self.p.sha256();
+                let now = self.p.sha256().map_err(|e| e.to_string())?;
                 if now != self.sha256 {
                     return Err(format!("{}: the trace changed during the run (SHA-256 {now})", self.p.file));
                 }

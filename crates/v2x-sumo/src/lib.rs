@@ -5,6 +5,7 @@
 //! `vehicles.mobility = "sumo-trace"` opens its trace through this crate.
 
 pub mod fcd;
+pub mod launch;
 
 use v2x_core::trace::{StepSource, TraceIndex, TraceOpener, TraceRequest};
 

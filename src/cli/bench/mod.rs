@@ -34,6 +34,10 @@ pub(crate) struct BenchArgs {
     /// is reported), and 2 000 vehicles as three processes (5 s simulated).
     #[arg(long)]
     pub(crate) scale: bool,
+    /// Measure reading this SUMO FCD trace instead: the index pass and streaming every
+    /// step, in CPU time (what a trace run adds to the model's own cost).
+    #[arg(long, value_name = "FCD")]
+    pub(crate) trace: Option<std::path::PathBuf>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -51,6 +55,9 @@ pub(crate) fn cmd_bench(a: BenchArgs) -> Result<()> {
     if !(a.duration.is_finite() && a.duration > 1.0 && a.duration <= 3600.0) {
         bail!("--duration {}: allowed range is (1, 3600] s", a.duration);
     }
+    if let Some(t) = &a.trace {
+        return bench_trace(t, a.repeat);
+    }
     let mut m = Measured::default();
     if a.transport != BenchTransport::Ros2 {
         direct::run(&a, &mut m)?;
@@ -59,6 +66,61 @@ pub(crate) fn cmd_bench(a: BenchArgs) -> Result<()> {
         ros2::run(&a, &mut m)?;
     }
     m.print(a.scale, a.transport);
+    Ok(())
+}
+
+/// CPU time of this process so far [s].
+fn cpu_s() -> f64 {
+    let u = rusage();
+    let tv = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    tv(u.ru_utime) + tv(u.ru_stime)
+}
+
+/// The resource usage of this process so far (zeros if it cannot be read).
+fn rusage() -> libc::rusage {
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: getrusage writes the struct passed.
+    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &raw mut u) } != 0 {
+        return unsafe { std::mem::zeroed() };
+    }
+    u
+}
+
+/// The cost of reading a trace: the index pass, then every step streamed (best of
+/// `repeat`, CPU seconds), per step and per vehicle sample.
+fn bench_trace(path: &std::path::Path, repeat: u32) -> Result<()> {
+    use v2x_core::trace::StepSource;
+    let req = v2x_core::trace::TraceRequest {
+        file: path.display().to_string(),
+        sha256: String::new(),
+        begin_s: None,
+        duration_s: 1e9,
+    };
+    let (mut best_index, mut best_stream) = (f64::INFINITY, f64::INFINITY);
+    let (mut steps, mut samples, mut vehicles) = (0u64, 0u64, 0usize);
+    for _ in 0..repeat {
+        let c0 = cpu_s();
+        let (ix, names) = v2x_sumo::fcd::index(&req)?;
+        let c1 = cpu_s();
+        let mut s = v2x_sumo::fcd::Steps::open(&req, &ix, names)?;
+        (steps, samples, vehicles) = (0, 0, ix.vehicles.len());
+        while let Some(st) = s.next_step().map_err(anyhow::Error::msg)? {
+            steps += 1;
+            samples += st.samples.len() as u64;
+        }
+        let c2 = cpu_s();
+        best_index = best_index.min(c1 - c0);
+        best_stream = best_stream.min(c2 - c1);
+    }
+    let bytes = std::fs::metadata(path)?.len();
+    println!("trace {}: {} bytes, {vehicles} vehicles, {steps} steps, {samples} samples", path.display(), bytes);
+    println!(
+        "  index pass {:.3} s CPU, stream {:.3} s CPU ({:.1} µs per step, {:.2} µs per sample; best of {repeat})",
+        best_index,
+        best_stream,
+        best_stream * 1e6 / steps.max(1) as f64,
+        best_stream * 1e6 / samples.max(1) as f64
+    );
     Ok(())
 }
 
@@ -135,10 +197,8 @@ fn link_floor_s(sc: &Scenario, links: f64) -> f64 {
 
 /// Peak resident memory of this process so far [MB].
 fn peak_rss_mb() -> f64 {
-    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
-    // SAFETY: getrusage writes the struct passed.
-    if unsafe { libc::getrusage(libc::RUSAGE_SELF, &raw mut u) } != 0 {
-        return f64::NAN;
+    match rusage().ru_maxrss {
+        0 => f64::NAN,
+        kb => kb as f64 / 1024.0,
     }
-    u.ru_maxrss as f64 / 1024.0
 }

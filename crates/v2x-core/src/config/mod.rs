@@ -149,6 +149,7 @@ pub const PRESETS: &[(&str, &str)] = &[
     ("first-version", include_str!("../../../../config/first-version.toml")),
     ("external-demo", include_str!("../../../../config/external-demo.toml")),
     ("sumo-spider-250", include_str!("../../../../config/sumo-spider-250.toml")),
+    ("sumo-highway", include_str!("../../../../config/sumo-highway.toml")),
 ];
 
 /// The directory of the shipped presets in the source tree: a preset's trace file is
