@@ -12,6 +12,12 @@ string config_json
 uint32 vehicles
 # RSUs in the scenario: nodes rsu_0 .. rsu_<rsus-1>.
 uint32 rsus
+# On a SUMO trace (vehicles.mobility = "sumo-trace"): each trace vehicle's SUMO id, in
+# node-id order (veh_0 first), and its first and last trace instants in simulated time
+# [s]: a vehicle exists over [present_from_s, present_to_s]. Empty otherwise.
+string[] sumo_ids
+float64[] present_from_s
+float64[] present_to_s
 # Its tag: HMAC-SHA256 over the type, the writer's GID and this message with an empty
 # tag, keyed per run from the run secret (16 bytes).
 uint8[] auth

@@ -322,6 +322,12 @@ ros_msg! {
         vehicles: u32,
         /// RSUs in the scenario (`rsu_0` … `rsu_<rsus-1>`).
         rsus: u32,
+        /// On a SUMO trace: each trace vehicle's SUMO id, in node-id order.
+        sumo_ids: Vec<String>,
+        /// Each trace vehicle's first trace instant (simulated time) [s].
+        present_from_s: Vec<f64>,
+        /// Each trace vehicle's last trace instant (simulated time) [s].
+        present_to_s: Vec<f64>,
         /// Its tag: HMAC-SHA256 over the type, the writer's GID and this message with
         /// an empty tag, keyed per run from the run secret (`v2x_ros2::auth`) [16 bytes].
         auth: Vec<u8>,

@@ -191,9 +191,6 @@ pub struct Metrics {
     down: Vec<bool>,
     /// Trace vehicles' presence, [first, last] instants (empty without a trace).
     presence: Vec<(SimTime, SimTime)>,
-    /// Vehicle-seconds present over [warmup, end) [s] (all vehicles all the time
-    /// without a trace).
-    vehicle_seconds: f64,
     emulated: u32,
     stale_after: SimDuration,
     external: Vec<ExternalCounts>,
@@ -276,16 +273,6 @@ impl Metrics {
                 .as_ref()
                 .map(|t| t.index.vehicles.iter().map(|v| (v.first, v.last)).collect())
                 .unwrap_or_default(),
-            vehicle_seconds: {
-                let span = |a: SimTime, b: SimTime| b.min(sc.end).saturating_since(a.max(sc.warmup)).as_secs_f64();
-                match &sc.trace {
-                    Some(t) => {
-                        let traced: f64 = t.index.vehicles.iter().map(|v| span(v.first, v.last)).sum();
-                        traced + f64::from(sc.vehicles - sc.emulated) * span(sc.warmup, sc.end)
-                    }
-                    None => f64::from(sc.vehicles) * span(sc.warmup, sc.end),
-                }
-            },
             emulated: sc.emulated,
             stale_after: sc.external.stale_after,
             external: vec![ExternalCounts::default(); (sc.vehicles - sc.emulated) as usize],

@@ -326,12 +326,28 @@ impl Metrics {
             .collect()
     }
 
-    /// Beacons generated per vehicle per second over [warmup, end) [Hz].
+    /// Beacons generated per vehicle per second over [warmup, end) [Hz] (on a trace, per
+    /// vehicle-second present).
     pub fn mean_beacon_rate_hz(&self) -> f64 {
-        if self.vehicle_seconds <= 0.0 {
+        let span = self.end.saturating_since(self.warmup).as_secs_f64();
+        if self.vehicles == 0 || span <= 0.0 {
             return 0.0;
         }
-        self.generated_in_window as f64 / self.vehicle_seconds
+        if self.presence.is_empty() {
+            return self.generated_in_window as f64 / (f64::from(self.vehicles) * span);
+        }
+        // On a trace: per vehicle-second present.
+        let traced = self.presence.len();
+        let present: f64 = self
+            .presence
+            .iter()
+            .map(|&(a, b)| b.min(self.end).saturating_since(a.max(self.warmup)).as_secs_f64())
+            .sum::<f64>()
+            + (self.vehicles as usize - traced) as f64 * span;
+        if present <= 0.0 {
+            return 0.0;
+        }
+        self.generated_in_window as f64 / present
     }
 
     /// Mean of the RSU power samples taken at or after warmup [dBm] (None without RSUs).

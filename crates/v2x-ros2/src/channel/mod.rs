@@ -182,12 +182,16 @@ impl ChannelSide {
         let neighbours = crate::neighbours::NeighbourWatch::start(ctx, self.opts.domain_id);
         let config_json =
             serde_json::to_string(self.sc.config()).map_err(|e| Ros2Error::Setup(format!("scenario: {e}")))?;
+        let trace = self.sc.trace.as_ref().map_or(&[][..], |t| &t.index.vehicles[..]);
         let mut announce = msgs::Scenario {
             run_id: self.run_id.clone(),
             version: env!("CARGO_PKG_VERSION").to_string(),
             config_json,
             vehicles: self.sc.vehicles,
             rsus: self.sc.rsus,
+            sumo_ids: trace.iter().map(|v| v.name.clone()).collect(),
+            present_from_s: trace.iter().map(|v| v.first.as_secs_f64()).collect(),
+            present_to_s: trace.iter().map(|v| v.last.as_secs_f64()).collect(),
             auth: vec![],
         };
         self.key.seal(&mut announce, &self.ends.scenario_pub.gid());
