@@ -18,23 +18,40 @@ pub(crate) struct LayoutArgs {
 
 pub(crate) fn cmd_layout(a: LayoutArgs) -> Result<()> {
     use v2x_core::node::Vehicle;
+    use v2x_core::protocol::NodeMachine;
     let config = a.scenario.load()?;
     let sc = Arc::new(Scenario::new(&config)?);
+    // On a trace, the vehicles present at t = 0, where the trace puts them.
     let vehicles = (0..sc.vehicles)
+        .filter(|&id| sc.present(id, v2x_core::time::SimTime::ZERO))
         .map(|id| {
-            let k = Vehicle::new(id, sc.clone()).kinematics();
+            let mut v = Vehicle::new(id, sc.clone());
+            v.start(v2x_core::time::SimTime::ZERO);
+            let k = v.kinematics();
             ((k.x_m, k.y_m), (k.vx_mps, k.vy_mps))
         })
         .collect();
+    let extent_m = sc.trace.as_ref().map(|t| t.index.extent_m);
+    let title = match &sc.trace {
+        Some(t) => format!(
+            "{} vehicles in a SUMO trace ({} at t = 0), {} RSUs (seed {})",
+            sc.emulated,
+            t.index.vehicles.iter().filter(|v| v.first == v2x_core::time::SimTime::ZERO).count(),
+            sc.rsus,
+            sc.seed
+        ),
+        None => format!(
+            "{} vehicles, {} RSUs, R = {} m, streets every {} m (seed {})",
+            sc.vehicles, sc.rsus, sc.grid.radius_m, sc.grid.spacing_m, sc.seed
+        ),
+    };
     let layout = v2x_emu::lab::plot::Layout {
         radius_m: sc.grid.radius_m,
         spacing_m: sc.grid.spacing_m,
         rsus: sc.rsu_positions.clone(),
         vehicles,
-        title: format!(
-            "{} vehicles, {} RSUs, R = {} m, streets every {} m (seed {})",
-            sc.vehicles, sc.rsus, sc.grid.radius_m, sc.grid.spacing_m, sc.seed
-        ),
+        title,
+        extent_m,
     };
     v2x_emu::lab::plot::render_layout(&layout, &a.out)?;
     println!("layout written to {}", a.out.display());

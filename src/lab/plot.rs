@@ -177,6 +177,9 @@ pub struct Layout {
     pub vehicles: Vec<((f64, f64), (f64, f64))>,
     /// Title.
     pub title: String,
+    /// On a SUMO trace: its extent (min x, min y, max x, max y) [m], drawn instead of
+    /// the circle and the grid.
+    pub extent_m: Option<[f64; 4]>,
 }
 
 fn draw_layout<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, l: &Layout) -> Result<()>
@@ -185,13 +188,19 @@ where
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("drawing failed: {e:?}");
     root.fill(&WHITE).map_err(e)?;
-    let r = l.radius_m * 1.05;
+    // The square shown: the circle, or the trace's extent with a margin.
+    let (cx, cy, r) = match l.extent_m {
+        Some([x0, y0, x1, y1]) => {
+            (f64::midpoint(x0, x1), f64::midpoint(y0, y1), 0.55 * (x1 - x0).max(y1 - y0).max(1.0))
+        }
+        None => (0.0, 0.0, l.radius_m * 1.05),
+    };
     let mut chart = ChartBuilder::on(&root)
         .caption(&l.title, ("sans-serif", 20))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(60)
-        .build_cartesian_2d(-r..r, -r..r)
+        .build_cartesian_2d(cx - r..cx + r, cy - r..cy + r)
         .map_err(e)?;
     chart
         .configure_mesh()
@@ -202,8 +211,16 @@ where
         .axis_desc_style(("sans-serif", 16))
         .draw()
         .map_err(e)?;
+    if let Some([x0, y0, x1, y1]) = l.extent_m {
+        let bbox = vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)];
+        chart
+            .draw_series(LineSeries::new(bbox, ShapeStyle::from(&RGBColor(170, 170, 170)).stroke_width(2)))
+            .map_err(e)?
+            .label("the trace's extent")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RGBColor(170, 170, 170)));
+    }
     let road = ShapeStyle::from(&RGBColor(170, 170, 170)).stroke_width(2);
-    let kmax = (l.radius_m / l.spacing_m).floor() as i64;
+    let kmax = if l.extent_m.is_some() { -1 } else { (l.radius_m / l.spacing_m).floor() as i64 };
     for k in -kmax..=kmax {
         let c = k as f64 * l.spacing_m;
         if c.abs() >= l.radius_m {
@@ -213,20 +230,22 @@ where
         chart.draw_series(LineSeries::new(vec![(-h, c), (h, c)], road)).map_err(e)?;
         chart.draw_series(LineSeries::new(vec![(c, -h), (c, h)], road)).map_err(e)?;
     }
-    let circle: Vec<(f64, f64)> = (0..=360)
-        .map(|d| {
-            let a = f64::from(d).to_radians();
-            (l.radius_m * a.cos(), l.radius_m * a.sin())
-        })
-        .collect();
-    chart.draw_series(LineSeries::new(circle, ShapeStyle::from(&BLACK).stroke_width(2))).map_err(e)?;
+    if l.extent_m.is_none() {
+        let circle: Vec<(f64, f64)> = (0..=360)
+            .map(|d| {
+                let a = f64::from(d).to_radians();
+                (l.radius_m * a.cos(), l.radius_m * a.sin())
+            })
+            .collect();
+        chart.draw_series(LineSeries::new(circle, ShapeStyle::from(&BLACK).stroke_width(2))).map_err(e)?;
+    }
     let blue = RGBColor(31, 119, 180);
     chart
         .draw_series(l.vehicles.iter().map(|&((x, y), _)| Circle::new((x, y), 4, blue.filled())))
         .map_err(e)?
         .label(format!("vehicles at t = 0 ({})", l.vehicles.len()))
         .legend(move |(x, y)| Circle::new((x + 10, y), 4, blue.filled()));
-    let arrow = l.radius_m * 0.04;
+    let arrow = r * 0.04;
     chart
         .draw_series(l.vehicles.iter().map(|&((x, y), (vx, vy))| {
             let s = (vx * vx + vy * vy).sqrt().max(1e-9);
@@ -237,7 +256,7 @@ where
         }))
         .map_err(e)?;
     let red = RGBColor(214, 39, 40);
-    let sq = l.radius_m * 0.025;
+    let sq = r * 0.025;
     chart
         .draw_series(l.rsus.iter().map(|&(x, y)| Rectangle::new([(x - sq, y - sq), (x + sq, y + sq)], red.filled())))
         .map_err(e)?

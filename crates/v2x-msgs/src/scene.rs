@@ -85,7 +85,13 @@ pub type XY = (f64, f64);
 
 /// The street lines (pairs of points) and the circle (a closed polygon of 180 points)
 /// of the area [m].
+///
+/// On a SUMO trace: no streets, and the trace's extent as the outline.
 pub fn area_lines(sc: &Scenario) -> (Vec<XY>, Vec<XY>) {
+    if let Some(t) = &sc.trace {
+        let [x0, y0, x1, y1] = t.index.extent_m;
+        return (Vec::new(), vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1)]);
+    }
     let g = &sc.grid;
     let mut streets = Vec::new();
     for k in g.line_indices() {
@@ -141,7 +147,8 @@ pub fn marker_array(sc: &Scenario, st: &mut SceneState, t: SimTime, with_area: b
         }
     }
     for (id, n) in st.nodes.iter().enumerate() {
-        if !n.known {
+        // A trace vehicle is shown only while it is present.
+        if !n.known || !sc.present(id as NodeId, t) {
             continue;
         }
         let vehicle = id < sc.vehicles as usize;

@@ -255,7 +255,8 @@ impl LiveView {
         }
         let life = Some(SimDuration(STATS_PERIOD.0 * 2));
         for (id, n) in self.st.nodes.iter().enumerate() {
-            if !n.known {
+            // A trace vehicle is shown only while it is present.
+            if !n.known || !self.sc.present(id as NodeId, t) {
                 continue;
             }
             let name = self.sc.node_name(id as NodeId);
@@ -321,7 +322,7 @@ impl LiveView {
         let cs_dbm = mw_to_dbm(phy.busy_mw);
         let mut entities = Vec::new();
         for (id, n) in self.st.nodes.iter().enumerate() {
-            if !n.known {
+            if !n.known || !self.sc.present(id as NodeId, t) {
                 continue;
             }
             let mut e =
