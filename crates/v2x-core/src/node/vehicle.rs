@@ -573,14 +573,14 @@ impl NodeMachine for Vehicle {
     }
 
     fn handle_downlink(&mut self, d: &Downlink) {
-        if self.is_gone() {
+        if self.is_gone() || self.trace_dormant_at(d.time()) {
             return;
         }
         self.on_downlink(d);
     }
 
     fn handle_step(&mut self, now: SimTime) {
-        if self.is_gone() {
+        if self.is_gone() || self.trace_dormant_at(now) {
             return;
         }
         self.step(now);

@@ -95,6 +95,12 @@ impl Vehicle {
         true
     }
 
+    /// A trace vehicle that has not entered and does not enter at `now`: a step does
+    /// nothing (no timer of its runs before it enters).
+    pub(super) fn trace_dormant_at(&self, now: SimTime) -> bool {
+        self.trace_state().is_some_and(|m| m.life == Life::Dormant && now < m.first)
+    }
+
     /// A trace vehicle that has left.
     pub(super) fn is_gone(&self) -> bool {
         self.trace_state().is_some_and(|m| m.life == Life::Gone)
