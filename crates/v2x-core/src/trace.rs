@@ -152,22 +152,28 @@ struct Window {
 
 impl Trace {
     /// A trace from its index and its steps.
+    /// A process registers the vehicles it hosts with [`Trace::expect`].
     pub fn new(index: TraceIndex, source: Box<dyn StepSource>) -> Trace {
-        let mut pending = BTreeMap::new();
-        for v in &index.vehicles {
-            *pending.entry(v.first_step).or_insert(0) += 1;
-        }
         let window = Window {
             source,
             steps: VecDeque::new(),
             base: 0,
             read: 0,
             cursors: BTreeMap::new(),
-            pending,
+            pending: BTreeMap::new(),
             error: None,
             peak: 0,
         };
         Trace { index, window: Mutex::new(window) }
+    }
+
+    /// Vehicle `node` is hosted here and will enter: the window keeps its first step
+    /// until it does. (A process reads only for the vehicles it hosts: a split run's
+    /// node process does not hold steps for another process's vehicles.)
+    pub fn expect(&self, node: NodeId) {
+        let Some(v) = self.index.vehicles.get(node as usize) else { return };
+        let mut w = self.window.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        *w.pending.entry(v.first_step).or_insert(0) += 1;
     }
 
     /// Vehicle `node`'s entry: its first sample and the next one (None if it is in one
@@ -371,6 +377,8 @@ mod tests {
             begin_s: 0.0,
         };
         let t = Trace::new(index, Box::new(Mem(steps)));
+        t.expect(0);
+        t.expect(1);
         let (first, next) = t.enter(0).unwrap();
         assert_eq!(first.1.x_m, 0.0);
         assert_eq!(next.unwrap().1.x_m, 1.0);
@@ -394,5 +402,35 @@ mod tests {
         assert!(t.advance(0, 98).is_none(), "no step 100");
         assert!(t.peak_window() <= 4, "peak {}", t.peak_window());
         assert!(t.error().is_none());
+    }
+
+    #[test]
+    fn a_process_holds_no_steps_for_vehicles_it_does_not_host() {
+        // Vehicle 1 (steps 10..100) is hosted by another process: this one expects
+        // vehicle 0 only, and its window stays small.
+        let steps: VecDeque<TraceStep> = (0..100u64)
+            .map(|k| TraceStep { t: SimTime(100_000_000 * k), samples: vec![s(0, k as f64), s(1, 0.0)] })
+            .collect();
+        let v = |name: &str, a: u64| TraceVehicle {
+            name: name.into(),
+            first: SimTime(100_000_000 * a),
+            last: SimTime(100_000_000 * 99),
+            first_step: a,
+        };
+        let index = TraceIndex {
+            vehicles: vec![v("a", 0), v("b", 10)],
+            extent_m: [0.0; 4],
+            steps: 100,
+            max_per_step: 2,
+            sha256: String::new(),
+            begin_s: 0.0,
+        };
+        let t = Trace::new(index, Box::new(Mem(steps)));
+        t.expect(0);
+        t.enter(0).unwrap();
+        for k in 0..97 {
+            t.advance(0, k).unwrap();
+        }
+        assert!(t.peak_window() <= 4, "peak {}", t.peak_window());
     }
 }

@@ -36,6 +36,9 @@ pub(super) struct TraceMotion {
 impl TraceMotion {
     pub(super) fn new(sc: &Scenario, id: crate::protocol::NodeId) -> TraceMotion {
         let v = sc.trace_vehicle(id).expect("a trace vehicle");
+        if let Some(t) = &sc.trace {
+            t.expect(id);
+        }
         TraceMotion { life: Life::Dormant, first: v.first, last: v.last, step: v.first_step, sample: None, next: None }
     }
 
