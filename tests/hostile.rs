@@ -229,7 +229,9 @@ fn with_security_an_unenrolled_cyclone_peer_reads_nothing_and_changes_nothing() 
     let ks = keystore(d.path());
     let o = on_domain("python3", 61)
         .arg(root().join("tests/interop/cyclone_peer.py"))
-        .args(["--bin", bin(), "--attack", "--duration", "6", "--secured-run"])
+        // 10 vehicles and 4 RSUs, as the enrolled test: at 24 nodes on one secured
+        // participant RustDDS 0.15.1 deadlocked in its start-up in CI (docs/security.md).
+        .args(["--bin", bin(), "--attack", "--vehicles", "10", "--duration", "6", "--secured-run"])
         .arg(&ks)
         .arg("--out")
         .arg(d.path().join("peer"))
