@@ -3,7 +3,8 @@
 #
 #   docs/figures.sh SWEEP...    SWEEP: paper, systems-dense, decisions, realistic-80211p-80,
 #                               etsi-highway-80, hidden-terminal-stress-80, paper-eval-80,
-#                               decisions-realistic-80, systems-dense-realistic, cam-80, layout; or all
+#                               decisions-realistic-80, systems-dense-realistic, cam-80,
+#                               sumo-highway-density, layout; or all
 #
 # A sweep runs `v2x-emu sweep --config config/sweeps/SWEEP.toml --out sweep-out/SWEEP`
 # (resumable: finished points are reused), then its tidy CSVs go to
@@ -15,8 +16,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=./target/release/v2x-emu
 [[ -x $bin ]] || cargo build --release
-sweeps=(paper systems-dense decisions realistic-80211p-80 etsi-highway-80 hidden-terminal-stress-80 paper-eval-80 decisions-realistic-80 systems-dense-realistic cam-80)
-(( $# )) || { sed -n '2,12p' "$0"; exit 2; }
+sweeps=(paper systems-dense decisions realistic-80211p-80 etsi-highway-80 hidden-terminal-stress-80 paper-eval-80 decisions-realistic-80 systems-dense-realistic cam-80 sumo-highway-density)
+(( $# )) || { sed -n '2,13p' "$0"; exit 2; }
 [[ $1 == all ]] && set -- layout "${sweeps[@]}"
 for s in "$@"; do
   if [[ $s == layout ]]; then

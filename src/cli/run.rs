@@ -18,6 +18,7 @@ use v2x_ros2::{self as ros2};
 fn with_sumo(
     mut config: v2x_core::config::Config,
     cfg: &std::path::Path,
+    from_s: Option<f64>,
     out: Option<&std::path::Path>,
 ) -> Result<v2x_core::config::Config> {
     let Some(out) = out else {
@@ -29,7 +30,11 @@ fn with_sumo(
     v2x_emu::lab::output::prepare_dir(out)?;
     let fcd = out.join("sumo.fcd.xml");
     eprintln!("running SUMO on {} for {} s ...", cfg.display(), config.duration_s);
-    v2x_sumo::launch::record_trace(cfg, &fcd, config.duration_s, 0.1)?;
+    let rec = v2x_sumo::launch::record_trace(cfg, &fcd, from_s, config.duration_s, 0.1)?;
+    eprintln!(
+        "SUMO over TraCI: {} steps, {} vehicle samples, at most {} vehicles at once, SUMO's CPU {:.2} s",
+        rec.steps, rec.samples, rec.max_vehicles, rec.sumo_cpu_s
+    );
     config.vehicles.mobility = v2x_core::config::MobilityModel::SumoTrace;
     config.vehicles.count = 0;
     config.vehicles.positions.clear();
@@ -58,11 +63,17 @@ pub(crate) struct RunArgs {
     /// external_inputs.jsonl (with --replay, default DIR/replay).
     #[arg(long)]
     pub(crate) out: Option<PathBuf>,
-    /// Drive the vehicles with SUMO: run the pinned `sumo` on this .sumocfg over the
-    /// run's span (100 ms steps), record its trace into the outputs (sumo.fcd.xml), and
-    /// run on it (vehicles.mobility = "sumo-trace"). SUMO runs first, not in lock step.
+    /// Drive the vehicles with SUMO: run the pinned `sumo` on this .sumocfg, stepped
+    /// every 100 ms over TraCI on 127.0.0.1 for the run's span, record every vehicle's
+    /// state into the outputs as a trace (sumo.fcd.xml), and run on it
+    /// (vehicles.mobility = "sumo-trace"). SUMO runs first, not in lock step with the
+    /// emulation.
     #[arg(long, value_name = "SUMOCFG", conflicts_with = "replay")]
     pub(crate) sumo: Option<PathBuf>,
+    /// With --sumo: the SUMO instant where the recording and the emulation start [s]
+    /// (default the .sumocfg's <begin>); SUMO simulates the time before it as warm-up.
+    #[arg(long, value_name = "S", requires = "sumo")]
+    pub(crate) sumo_begin: Option<f64>,
     /// Replay a recorded run (the --out directory of a run: its scenario.toml and
     /// external_inputs.jsonl) on the direct transport, and check that the outputs are
     /// the recorded ones.
@@ -94,7 +105,7 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
     }
     let mut config = a.scenario.load()?;
     if let Some(cfg) = &a.sumo {
-        config = with_sumo(config, cfg, a.out.as_deref())?;
+        config = with_sumo(config, cfg, a.sumo_begin, a.out.as_deref())?;
     }
     let sc = Arc::new(Scenario::new(&config)?);
     let hosting = match a.transport {

@@ -31,7 +31,7 @@ pub(crate) fn cmd_sweep(a: SweepArgs) -> Result<()> {
     if jobs == 0 || jobs > 1024 {
         bail!("--jobs {jobs}: allowed range is [1, 1024]");
     }
-    let (sw, origin_dir) = match &a.config {
+    let (mut sw, origin_dir) = match &a.config {
         Some(p) => {
             let text = v2x_record::files::read_text_file(p)?;
             (SweepConfig::from_toml_str(&text, &p.display().to_string())?, p.parent().map(std::path::Path::to_path_buf))
@@ -41,10 +41,11 @@ pub(crate) fn cmd_sweep(a: SweepArgs) -> Result<()> {
             None,
         ),
     };
+    sw.read_traces(origin_dir.as_deref().unwrap_or(std::path::Path::new(".")))?;
     sw.validate()?;
     let base = match (&sw.base, &sw.base_preset) {
         (Some(b), _) => {
-            let p = origin_dir.unwrap_or_default().join(b);
+            let p = origin_dir.clone().unwrap_or_default().join(b);
             v2x_record::files::config_from_file(&p)?
         }
         (None, Some(name)) => {
@@ -95,6 +96,16 @@ pub(crate) fn cmd_sweep(a: SweepArgs) -> Result<()> {
         w.serialize(r)?;
     }
     w.flush()?;
+    if !sw.trace_axis.is_empty() {
+        // Which trace each row's `vehicles` (the mean present; radius_m 0) stands for.
+        let mut w = csv::Writer::from_path(a.out.join("traces.csv"))?;
+        w.write_record(["label", "vehicles_present_mean", "vehicles_present_max", "vehicles", "sha256", "file"])?;
+        for t in &sw.trace_axis {
+            let (mean, max, n) = (t.mean_present.to_string(), t.max_present.to_string(), t.vehicles.to_string());
+            w.write_record([t.label.as_str(), &mean, &max, &n, &t.sha256, &t.file])?;
+        }
+        w.flush()?;
+    }
     if report.interrupted {
         println!(
             "sweep interrupted: {} of {} runs done ({} now, {} reused); run the same command again to resume",

@@ -28,7 +28,7 @@ cat > "highway-$DENSITY.sumocfg" <<CFG
         <route-files value="highway-$DENSITY.rou.xml"/>
     </input>
     <time>
-        <begin value="150"/>
+        <begin value="0"/>
         <end value="170"/>
         <step-length value="0.1"/>
     </time>
@@ -37,7 +37,8 @@ cat > "highway-$DENSITY.sumocfg" <<CFG
     </random_number>
 </configuration>
 CFG
-# The warm-up runs from 0 (the config's begin is where the emulation starts).
+# The warm-up runs from 0: the trace starts at 150 s. `v2x-emu run --sumo
+# highway-$DENSITY.sumocfg --sumo-begin 150` records the same span over TraCI.
 sumo -n highway.net.xml -r "highway-$DENSITY.rou.xml" --begin 0 --end 170 --step-length 0.1 --seed 7 \
   --fcd-output "highway-$DENSITY.fcd.xml.gz" --device.fcd.begin 150 \
   --fcd-output.attributes x,y,angle,speed --no-step-log true

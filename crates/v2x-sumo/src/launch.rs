@@ -3,10 +3,12 @@
 //! writes its floating car data, which the run then follows as a trace. Its output is
 //! one of the run's outputs, so a replay needs no SUMO.
 //!
-//! SUMO runs before the emulator, not in lock step with it: its traffic does not react
-//! to anything in the emulation (an external ego included).
+//! SUMO is driven over TraCI ([`crate::traci`]): it simulates one step each time it is
+//! told to, and every vehicle's state after the step is written to the trace. The
+//! recording runs before the emulation, not in lock step with it: its traffic does not
+//! react to anything in the emulation (an external ego included).
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 /// SUMO's version that the project pins (`pip install eclipse-sumo==1.28.0`).
@@ -33,6 +35,25 @@ pub enum SumoError {
     /// The configuration could not be read.
     #[error("{0}: {1}")]
     Config(String, String),
+    /// TraCI failed: SUMO died, refused a command, or speaks another version.
+    #[error("{0}")]
+    Traci(#[from] crate::traci::TraciError),
+    /// The trace could not be written.
+    #[error("{0}: {1}")]
+    Write(String, String),
+}
+
+/// What a recording measured.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Recorded {
+    /// Steps written (the warm-up's are simulated, not written) [steps].
+    pub steps: u64,
+    /// Vehicle samples written [samples].
+    pub samples: u64,
+    /// The most vehicles in one step [vehicles].
+    pub max_vehicles: usize,
+    /// SUMO's CPU time, user and system, read just before it closed [s].
+    pub sumo_cpu_s: f64,
 }
 
 /// The `sumo` program: `$SUMO_BINARY`, else `sumo` on the PATH.
@@ -61,35 +82,126 @@ pub fn begin_s(cfg: &Path) -> Result<f64, SumoError> {
     v.ok_or_else(|| SumoError::Config(cfg.display().to_string(), "its <begin> has no numeric value".into()))
 }
 
-/// Run SUMO on `cfg` from its begin time for `duration_s`, every `step_s`, writing the
-/// floating car data (x, y, angle, speed of every vehicle) to `fcd`.
-pub fn record_trace(cfg: &Path, fcd: &Path, duration_s: f64, step_s: f64) -> Result<PathBuf, SumoError> {
+/// Run SUMO on `cfg` over TraCI from its begin time, stepping it every `step_s`, and
+/// write every vehicle's state after each step from `from_s` (None: the begin; the time
+/// before it is SUMO's warm-up, simulated but not written) for `duration_s` to `fcd` as
+/// SUMO floating car data (the front bumper's x and y, SUMO's angle, the speed; the
+/// values exactly, in Rust's shortest round-trip form). If SUMO dies, the steps so far
+/// stay in `fcd` as a valid trace and the error names how SUMO ended and when.
+pub fn record_trace(
+    cfg: &Path,
+    fcd: &Path,
+    from_s: Option<f64>,
+    duration_s: f64,
+    step_s: f64,
+) -> Result<Recorded, SumoError> {
     let sumo = sumo_binary();
     version(&sumo)?;
     let begin = begin_s(cfg)?;
-    let o = Command::new(&sumo)
-        .arg("-c")
-        .arg(cfg)
-        .arg("--end")
-        .arg(format!("{}", begin + duration_s + step_s))
-        .arg("--step-length")
-        .arg(format!("{step_s}"))
-        .arg("--fcd-output")
-        .arg(fcd)
-        .args(["--fcd-output.attributes", "x,y,angle,speed", "--no-step-log", "true", "--duration-log.disable", "true"])
-        .output()
-        .map_err(|_| SumoError::Missing(sumo.clone()))?;
-    if !o.status.success() {
-        let status = if let Some(c) = o.status.code() {
-            format!("exit status {c}")
-        } else {
-            use std::os::unix::process::ExitStatusExt;
-            format!("killed by signal {}", o.status.signal().unwrap_or(0))
-        };
-        let err = String::from_utf8_lossy(&o.stderr);
-        let tail: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
-        let stderr = tail[tail.len().saturating_sub(4)..].join(" | ");
-        return Err(SumoError::Failed { cfg: cfg.display().to_string(), status, stderr });
+    let from = from_s.unwrap_or(begin);
+    if !(from.is_finite() && from >= begin) {
+        return Err(SumoError::Config(
+            cfg.display().to_string(),
+            format!("the recording's start {from} s is before the configuration's <begin> {begin} s"),
+        ));
     }
-    Ok(fcd.to_path_buf())
+    let warmup = ((from - begin) / step_s).round() as u64;
+    let log = fcd.with_file_name("sumo.log");
+    let steps = warmup + (duration_s / step_s).ceil() as u64 + 1;
+    let end = begin + (steps + 2) as f64 * step_s;
+    let mut traci = match crate::traci::Traci::start(&sumo, cfg, (begin, end), step_s, &log) {
+        Ok(t) => t,
+        Err(crate::traci::TraciError::Died { status, stderr, .. }) => {
+            return Err(SumoError::Failed { cfg: cfg.display().to_string(), status, stderr })
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let mut w = FcdWriter::create(fcd)?;
+    let step_ns = (step_s * 1e9).round() as i128;
+    let begin_ns = (begin * 1e9).round() as i128;
+    let mut rec = Recorded::default();
+    let mut outcome = Ok(());
+    for k in 0..=steps {
+        match traci.step() {
+            Ok(_) if k < warmup => {}
+            Ok(vs) => {
+                w.step(begin_ns + i128::from(k) * step_ns, &vs)?;
+                rec.steps += 1;
+                rec.samples += vs.len() as u64;
+                rec.max_vehicles = rec.max_vehicles.max(vs.len());
+            }
+            Err(e) => {
+                outcome = Err(e);
+                break;
+            }
+        }
+    }
+    w.finish()?;
+    rec.sumo_cpu_s = traci.sumo_cpu_s().unwrap_or(f64::NAN);
+    outcome?;
+    traci.close()?;
+    let _ = std::fs::remove_file(&log);
+    Ok(rec)
+}
+
+/// Writes SUMO floating car data, step by step.
+struct FcdWriter {
+    path: String,
+    w: std::io::BufWriter<std::fs::File>,
+}
+
+impl FcdWriter {
+    fn create(path: &Path) -> Result<FcdWriter, SumoError> {
+        let f = std::fs::File::create(path).map_err(|e| SumoError::Write(path.display().to_string(), e.to_string()))?;
+        let mut w = FcdWriter { path: path.display().to_string(), w: std::io::BufWriter::new(f) };
+        w.put(format_args!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- written by v2x-emu from SUMO over TraCI -->\n<fcd-export>\n"))?;
+        Ok(w)
+    }
+
+    fn put(&mut self, a: std::fmt::Arguments) -> Result<(), SumoError> {
+        use std::io::Write;
+        self.w.write_fmt(a).map_err(|e| SumoError::Write(self.path.clone(), e.to_string()))
+    }
+
+    /// One step at `t_ns` (nanoseconds of SUMO time).
+    fn step(&mut self, t_ns: i128, vs: &[crate::traci::VehicleState]) -> Result<(), SumoError> {
+        let (s, ns) = (t_ns.div_euclid(1_000_000_000), t_ns.rem_euclid(1_000_000_000));
+        let frac = format!("{ns:09}");
+        let frac = frac.trim_end_matches('0');
+        let frac = if frac.len() < 2 { format!("{frac:0<2}") } else { frac.to_string() };
+        self.put(format_args!("    <timestep time=\"{s}.{frac}\">\n"))?;
+        for v in vs {
+            self.put(format_args!(
+                "        <vehicle id=\"{}\" x=\"{}\" y=\"{}\" angle=\"{}\" speed=\"{}\"/>\n",
+                escape(&v.id),
+                v.x_m,
+                v.y_m,
+                v.angle_deg,
+                v.speed_mps
+            ))?;
+        }
+        self.put(format_args!("    </timestep>\n"))
+    }
+
+    fn finish(mut self) -> Result<(), SumoError> {
+        use std::io::Write;
+        self.put(format_args!("</fcd-export>\n"))?;
+        self.w.flush().map_err(|e| SumoError::Write(self.path.clone(), e.to_string()))
+    }
+}
+
+/// `s` as XML attribute text.
+fn escape(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => o.push_str("&amp;"),
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&apos;"),
+            c => o.push(c),
+        }
+    }
+    o
 }

@@ -38,6 +38,11 @@ pub(crate) struct BenchArgs {
     /// step, in CPU time (what a trace run adds to the model's own cost).
     #[arg(long, value_name = "FCD")]
     pub(crate) trace: Option<std::path::PathBuf>,
+    /// Measure the live coupling instead: SUMO on this .sumocfg stepped every 100 ms
+    /// over TraCI for --duration, every vehicle's state read and written as a trace;
+    /// the CPU time of this client and of SUMO, per step.
+    #[arg(long, value_name = "SUMOCFG", conflicts_with = "trace")]
+    pub(crate) sumo: Option<std::path::PathBuf>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -57,6 +62,9 @@ pub(crate) fn cmd_bench(a: BenchArgs) -> Result<()> {
     }
     if let Some(t) = &a.trace {
         return bench_trace(t, a.repeat);
+    }
+    if let Some(cfg) = &a.sumo {
+        return bench_sumo(cfg, a.duration, a.repeat);
     }
     let mut m = Measured::default();
     if a.transport != BenchTransport::Ros2 {
@@ -120,6 +128,48 @@ fn bench_trace(path: &std::path::Path, repeat: u32) -> Result<()> {
         best_stream,
         best_stream * 1e6 / steps.max(1) as f64,
         best_stream * 1e6 / samples.max(1) as f64
+    );
+    Ok(())
+}
+
+/// The cost of the live coupling: SUMO stepped over TraCI every 100 ms, every vehicle's
+/// position, speed and angle read and written (best of `repeat`, CPU seconds of this
+/// client and of SUMO, per step).
+fn bench_sumo(cfg: &std::path::Path, duration_s: f64, repeat: u32) -> Result<()> {
+    let dir = std::env::temp_dir().join(format!("v2x-bench-sumo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let fcd = dir.join("bench.fcd.xml");
+    let measured = measure_sumo(cfg, &fcd, duration_s, repeat);
+    let _ = std::fs::remove_dir_all(&dir);
+    measured
+}
+
+fn measure_sumo(cfg: &std::path::Path, fcd: &std::path::Path, duration_s: f64, repeat: u32) -> Result<()> {
+    let (mut best_client, mut best_sumo, mut best_wall) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let mut rec = v2x_sumo::launch::Recorded::default();
+    for _ in 0..repeat {
+        let (c0, w0) = (cpu_s(), std::time::Instant::now());
+        rec = v2x_sumo::launch::record_trace(cfg, fcd, None, duration_s, 0.1)?;
+        best_client = best_client.min(cpu_s() - c0);
+        best_wall = best_wall.min(w0.elapsed().as_secs_f64());
+        best_sumo = best_sumo.min(rec.sumo_cpu_s);
+    }
+    let per = |s: f64| s * 1e3 / rec.steps.max(1) as f64;
+    println!(
+        "SUMO over TraCI, {}: {duration_s} s in {} steps, {} samples, at most {} vehicles at once",
+        cfg.display(),
+        rec.steps,
+        rec.samples,
+        rec.max_vehicles
+    );
+    println!(
+        "  client {:.3} s CPU ({:.3} ms per step, {:.2} µs per sample), SUMO {:.3} s CPU ({:.3} ms per step), wall {:.3} s (best of {repeat})",
+        best_client,
+        per(best_client),
+        best_client * 1e6 / rec.samples.max(1) as f64,
+        best_sumo,
+        per(best_sumo),
+        best_wall
     );
     Ok(())
 }

@@ -66,9 +66,12 @@ struct Figures<'a> {
 
 impl<'a> Figures<'a> {
     fn new(results: &'a [PointResult], sw: &'a SweepConfig, dir: &'a Path) -> Figures<'a> {
-        let mut vehicles = sw.vehicles.clone();
+        let on_traces = !sw.trace_axis.is_empty();
+        let mut vehicles =
+            if on_traces { sw.trace_axis.iter().map(|t| t.mean_present).collect() } else { sw.vehicles.clone() };
         vehicles.sort_unstable();
-        let mut radii = sw.radii_m.clone();
+        // A trace point's radius is 0: one group of lines, over the traces.
+        let mut radii = if on_traces { vec![0.0] } else { sw.radii_m.clone() };
         radii.sort_by(f64::total_cmp);
         let vmin = f64::from(*vehicles.first().unwrap_or(&0));
         let vmax = f64::from(*vehicles.last().unwrap_or(&1));
@@ -83,6 +86,44 @@ impl<'a> Figures<'a> {
             xr: (vmin - 5.0, vmax + 5.0),
             main_variant,
             names: Vec::new(),
+        }
+    }
+
+    /// Whether the sweep runs on SUMO traces (its x axis: the mean vehicles present).
+    fn on_traces(&self) -> bool {
+        !self.sw.trace_axis.is_empty()
+    }
+
+    /// Where the points of radius `r` are, for a title: "radius 250 m", or the traces.
+    fn place(&self, r: f64) -> String {
+        if self.on_traces() {
+            let labels: Vec<&str> = self.sw.trace_axis.iter().map(|t| t.label.as_str()).collect();
+            format!("SUMO traces {}", labels.join(", "))
+        } else {
+            format!("radius {r} m")
+        }
+    }
+
+    /// The file-name tag of radius `r`: "250m", or "traces".
+    fn tag(&self, r: f64) -> String {
+        if self.on_traces() {
+            "traces".into()
+        } else {
+            format!("{r}m")
+        }
+    }
+
+    /// The x axis of the charts over vehicle counts.
+    fn x_label(&self) -> String {
+        if self.on_traces() { "vehicles present (mean over the run)" } else { "vehicles" }.into()
+    }
+
+    /// How far the distance charts reach at radius `r` [m] (a trace: 1 km).
+    fn reach_m(&self, r: f64) -> f64 {
+        if self.on_traces() {
+            1000.0
+        } else {
+            2.0 * r
         }
     }
 
@@ -127,7 +168,7 @@ impl<'a> Figures<'a> {
     fn vehicles_chart(&self, title: String, y_label: &str, y_range: (f64, f64), series: Vec<Series>) -> Chart {
         Chart {
             title,
-            x_label: "vehicles".into(),
+            x_label: self.x_label(),
             y_label: y_label.into(),
             x_range: self.xr,
             y_range,
@@ -149,11 +190,11 @@ impl<'a> Figures<'a> {
                     })
                     .collect()
             });
-            let name = format!("blr_vs_vehicles_{r}m");
+            let name = format!("blr_vs_vehicles_{}", self.tag(r));
             render(
                 &Chart {
-                    title: format!("Beacon loss rate, radius {r} m (mean, 95 % CI over seeds)"),
-                    x_label: "vehicles".into(),
+                    title: format!("Beacon loss rate, {} (mean, 95 % CI over seeds)", self.place(r)),
+                    x_label: self.x_label(),
                     y_label: "BLR [%]".into(),
                     x_range: self.xr,
                     y_range: (0.0, ymax(&series, 1.0)),
@@ -181,9 +222,9 @@ impl<'a> Figures<'a> {
                     .filter_map(|&v| self.metric(r, v, variant, path).map(|(m, h)| (f64::from(v), m, h)))
                     .collect()
             });
-            let name = format!("awareness_vs_vehicles_{r}m");
+            let name = format!("awareness_vs_vehicles_{}", self.tag(r));
             let chart = self.vehicles_chart(
-                format!("Beacons delivered per neighbour per second in the awareness range, radius {r} m"),
+                format!("Beacons delivered per neighbour per second in the awareness range, {}", self.place(r)),
                 "delivered [1/s per neighbour]",
                 (0.0, ymax(&series, 1.0)),
                 series,
@@ -208,7 +249,7 @@ impl<'a> Figures<'a> {
                         if let (Some(d), Some(p99), Some(n)) =
                             (at("/distance_from_m"), at("/peak_aoi_s/p99"), at("/updates"))
                         {
-                            if n >= 20.0 && d < 2.0 * r {
+                            if n >= 20.0 && d < self.reach_m(r) {
                                 bins.entry(d.to_bits()).or_default().push(p99 * 1e3);
                             }
                         }
@@ -222,13 +263,13 @@ impl<'a> Figures<'a> {
                     })
                     .collect()
             });
-            let name = format!("peak_aoi_vs_distance_{r}m");
+            let name = format!("peak_aoi_vs_distance_{}", self.tag(r));
             render(
                 &Chart {
-                    title: format!("Peak age of information (p99) vs distance, radius {r} m, {v} vehicles"),
+                    title: format!("Peak age of information (p99) vs distance, {}, {v} vehicles", self.place(r)),
                     x_label: "transmitter-receiver distance [m]".into(),
                     y_label: "peak AoI p99 [ms]".into(),
-                    x_range: (0.0, 2.0 * r),
+                    x_range: (0.0, self.reach_m(r)),
                     y_range: (0.0, ymax(&series, 100.0)),
                     series,
                     hlines: vec![],
@@ -258,10 +299,10 @@ impl<'a> Figures<'a> {
                 Some(Series { name: format!("{v} vehicles"), points: pts, color: palette(i), markers: false })
             })
             .collect();
-        let name = format!("delay_cdf_{r}m");
+        let name = format!("delay_cdf_{}", self.tag(r));
         render(
             &Chart {
-                title: format!("Delay CDF of delivered beacons, radius {r} m, {}", self.main_variant),
+                title: format!("Delay CDF of delivered beacons, {}, {}", self.place(r), self.main_variant),
                 x_label: "delay [s]".into(),
                 y_label: "CDF".into(),
                 x_range: (0.0, 0.6),
@@ -279,6 +320,9 @@ impl<'a> Figures<'a> {
 
     /// BLR vs radius at the largest vehicle count (Fig. 2d).
     fn blr_vs_radius(&mut self) -> anyhow::Result<()> {
+        if self.on_traces() {
+            return Ok(());
+        }
         let v = self.vehicles.last().copied().unwrap_or(80);
         let series = self.per_variant(&|variant| {
             self.radii
@@ -326,13 +370,13 @@ impl<'a> Figures<'a> {
                 pts.sort_by(|a, b| a.0.total_cmp(&b.0));
                 pts
             });
-            let name = format!("prr_vs_distance_{r}m");
+            let name = format!("prr_vs_distance_{}", self.tag(r));
             render(
                 &Chart {
-                    title: format!("Packet reception ratio vs distance, radius {r} m, {v} vehicles"),
+                    title: format!("Packet reception ratio vs distance, {}, {v} vehicles", self.place(r)),
                     x_label: "transmitter-receiver distance [m]".into(),
                     y_label: "PRR".into(),
-                    x_range: (0.0, 2.0 * r),
+                    x_range: (0.0, self.reach_m(r)),
                     y_range: (0.0, 1.02),
                     series,
                     hlines: vec![],
@@ -394,8 +438,8 @@ impl<'a> Figures<'a> {
                 color: palette(7),
                 markers: false,
             });
-            let name = format!("blr_causes_{r}m");
-            let title = format!("Lost pairs by cause, radius {r} m, {} (% of intended pairs)", self.main_variant);
+            let name = format!("blr_causes_{}", self.tag(r));
+            let title = format!("Lost pairs by cause, {}, {} (% of intended pairs)", self.place(r), self.main_variant);
             let y_range = (0.0, ymax(&series, 0.1));
             render(
                 &self.vehicles_chart(title, "share of intended pairs lost [%]", y_range, series),
@@ -416,7 +460,7 @@ impl<'a> Figures<'a> {
             for (j, variant) in shown.iter().enumerate() {
                 for (i, &r) in self.radii.iter().enumerate() {
                     series.push(Series {
-                        name: format!("{variant}, {r} m"),
+                        name: if self.on_traces() { variant.to_string() } else { format!("{variant}, {r} m") },
                         points: self
                             .vehicles
                             .iter()
@@ -469,10 +513,10 @@ impl<'a> Figures<'a> {
                             markers: true,
                         })
                         .collect();
-                    let name = format!("systems_{file}_{r}m");
+                    let name = format!("systems_{file}_{}", self.tag(r));
                     let y_range = (0.0, ymax(&series, 0.1));
                     render(
-                        &self.vehicles_chart(format!("{title}, radius {r} m"), ylabel, y_range, series),
+                        &self.vehicles_chart(format!("{title}, {}", self.place(r)), ylabel, y_range, series),
                         &self.dir.join(&name),
                     )?;
                     self.names.push(name);

@@ -1,5 +1,6 @@
-//! Parameter sweeps: a grid of radius × vehicles × variant × seed, run in parallel on
-//! the direct transport, resumable, aggregated into tidy CSVs and plots.
+//! Parameter sweeps: a grid of radius × vehicles × variant × seed (or, over SUMO
+//! traces, trace × variant × seed), run in parallel on the direct transport, resumable,
+//! aggregated into tidy CSVs and plots.
 //!
 //! Each point's seed is derived from the sweep seed, the radius, the vehicle count and
 //! the seed index, but not the variant: every variant of a comparison sees the same
@@ -7,8 +8,10 @@
 //! scenario is written next to its result, so `v2x-emu run --config` reruns it alone.
 
 mod figures;
+mod traces;
 
 pub use figures::figures;
+pub use traces::{read_traces, TraceAxis, TracePoint};
 
 use crate::lab::output::Summary;
 use serde::{Deserialize, Serialize};
@@ -72,6 +75,13 @@ pub struct SweepConfig {
     /// Optional shipped preset as the base scenario (instead of `base`), e.g.
     /// `realistic-80211p`; the grid sets radius, vehicles, duration and seed.
     pub base_preset: Option<String>,
+    /// SUMO FCD traces (relative to the sweep file) as the grid's first axis, instead
+    /// of `radii_m` × `vehicles` ([`traces`]): each point runs on its trace.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub traces: Vec<String>,
+    /// The traces as read ([`SweepConfig::read_traces`]); empty before.
+    #[serde(skip)]
+    pub trace_axis: Vec<TraceAxis>,
 }
 
 impl Default for SweepConfig {
@@ -85,6 +95,8 @@ impl Default for SweepConfig {
             variants: VARIANTS.iter().map(std::string::ToString::to_string).collect(),
             base: None,
             base_preset: None,
+            traces: Vec::new(),
+            trace_axis: Vec::new(),
         }
     }
 }
@@ -97,13 +109,25 @@ impl SweepConfig {
     /// Parse a sweep file.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<SweepConfig, ConfigError> {
         let de = toml::Deserializer::new(text);
-        serde_path_to_error::deserialize(de).map_err(|e| v2x_core::config::toml_error(origin, text, e))
+        let sw = serde_path_to_error::deserialize(de).map_err(|e| v2x_core::config::toml_error(origin, text, e))?;
+        traces::check_keys(text, origin)?;
+        Ok(sw)
+    }
+
+    /// Read the sweep's traces (relative to `dir`, the sweep file's directory) into
+    /// `trace_axis`; nothing without traces.
+    pub fn read_traces(&mut self, dir: &Path) -> Result<(), ConfigError> {
+        self.trace_axis = read_traces(&self.traces, dir, self.duration_s)?;
+        Ok(())
     }
 
     /// Check the grid.
     pub fn validate(&self) -> Result<(), ConfigError> {
         if self.seeds == 0 || self.seeds > 1000 {
             return Err(err("seeds", self.seeds, "allowed range is [1, 1000]"));
+        }
+        if self.trace_axis.len() != self.traces.len() {
+            return Err(err("traces", format!("{:?}", self.traces), "traces read before the sweep (read_traces)"));
         }
         if self.radii_m.is_empty() {
             return Err(err("radii_m", "[]", "the grid is empty: give at least one radius"));
@@ -161,6 +185,30 @@ impl SweepConfig {
     /// Every point of the grid, in a fixed order.
     pub fn points(&self) -> Vec<Point> {
         let mut out = Vec::new();
+        for t in &self.trace_axis {
+            let label = t.label.bytes().fold(0u64, |h, b| mix64(h ^ u64::from(b)));
+            for variant in &self.variants {
+                for k in 0..self.seeds {
+                    let seed = mix64(mix64(mix64(self.seed ^ label) ^ u64::from(t.mean_present)) ^ u64::from(k)) >> 1;
+                    out.push(Point {
+                        radius_m: 0.0,
+                        vehicles: t.mean_present,
+                        variant: variant.clone(),
+                        seed_index: k,
+                        seed,
+                        rate_hz: None,
+                        trace: Some(TracePoint {
+                            label: t.label.clone(),
+                            sha256: t.sha256.clone(),
+                            file: t.file.clone(),
+                        }),
+                    });
+                }
+            }
+        }
+        if !self.trace_axis.is_empty() {
+            return out;
+        }
         for &r in &self.radii_m {
             for &v in &self.vehicles {
                 for variant in &self.variants {
@@ -174,6 +222,7 @@ impl SweepConfig {
                             seed_index: k,
                             seed,
                             rate_hz: None,
+                            trace: None,
                         });
                     }
                 }
@@ -200,19 +249,34 @@ pub struct Point {
     /// measured (set once that point is done) [Hz].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rate_hz: Option<f64>,
+    /// On a trace sweep, the point's trace (then `radius_m` is 0 and `vehicles` the
+    /// mean number present).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trace: Option<TracePoint>,
 }
 
 impl Point {
     /// A file-name-safe key.
     pub fn key(&self) -> String {
-        format!("r{}_v{}_{}_s{}", self.radius_m, self.vehicles, self.variant, self.seed_index)
+        match &self.trace {
+            Some(t) => format!("{}_{}_s{}", t.label, self.variant, self.seed_index),
+            None => format!("r{}_v{}_{}_s{}", self.radius_m, self.vehicles, self.variant, self.seed_index),
+        }
     }
 
     /// The complete scenario of this point.
     pub fn config(&self, base: &Config, duration_s: f64) -> Config {
         let mut c = base.clone();
-        c.area.radius_m = self.radius_m;
-        c.vehicles.count = self.vehicles;
+        if let Some(t) = &self.trace {
+            c.vehicles.mobility = v2x_core::config::MobilityModel::SumoTrace;
+            c.vehicles.count = 0;
+            c.vehicles.positions.clear();
+            c.vehicles.trace =
+                v2x_core::config::TraceConfig { file: t.file.clone(), sha256: t.sha256.clone(), begin_s: None };
+        } else {
+            c.area.radius_m = self.radius_m;
+            c.vehicles.count = self.vehicles;
+        }
         c.duration_s = duration_s;
         c.seed = self.seed;
         apply_variant(&mut c, &self.variant);
@@ -435,6 +499,7 @@ pub fn run_sweep(
             (q.variant == "adaptive"
                 && q.radius_m == p.radius_m
                 && q.vehicles == p.vehicles
+                && q.trace == p.trace
                 && q.seed_index == p.seed_index)
                 .then_some(r.as_ref())
                 .flatten()
@@ -760,7 +825,9 @@ mod tests {
             let path = entry.unwrap().path();
             let name = path.file_stem().unwrap().to_string_lossy().into_owned();
             let text = std::fs::read_to_string(&path).unwrap();
-            let sw = SweepConfig::from_toml_str(&text, &path.display().to_string()).unwrap();
+            let mut sw = SweepConfig::from_toml_str(&text, &path.display().to_string()).unwrap();
+            v2x_sumo::install();
+            sw.read_traces(path.parent().unwrap()).unwrap_or_else(|e| panic!("{name}: {e}"));
             sw.validate().unwrap_or_else(|e| panic!("{name}: {e}"));
             let base = match &sw.base_preset {
                 Some(p) => Config::preset(p).unwrap(),
