@@ -20,6 +20,7 @@ fn with_sumo(
     cfg: &std::path::Path,
     from_s: Option<f64>,
     out: Option<&std::path::Path>,
+    quiet: bool,
 ) -> Result<v2x_core::config::Config> {
     let Some(out) = out else {
         bail!("--sumo records SUMO's trace into the run's outputs: give --out DIR");
@@ -30,7 +31,24 @@ fn with_sumo(
     v2x_emu::lab::output::prepare_dir(out)?;
     let fcd = out.join("sumo.fcd.xml");
     eprintln!("running SUMO on {} for {} s ...", cfg.display(), config.duration_s);
-    let rec = v2x_sumo::launch::record_trace(cfg, &fcd, from_s, config.duration_s, 0.1)?;
+    // SUMO's steps, warm-up included (an hour of a city takes minutes).
+    let bar = super::progress_bar(quiet, 0.0).inspect(|b| {
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} SUMO steps  [{elapsed_precise}, eta {eta}]")
+                .expect("valid template"),
+        );
+    });
+    let progress = |k: u64, n: u64| {
+        if let Some(b) = &bar {
+            b.set_length(n);
+            b.set_position(k);
+        }
+    };
+    let rec = v2x_sumo::launch::record_trace(cfg, &fcd, (from_s, config.duration_s), 0.1, &progress);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let rec = rec?;
     eprintln!(
         "SUMO over TraCI: {} steps, {} vehicle samples, at most {} vehicles at once, SUMO's CPU {:.2} s",
         rec.steps, rec.samples, rec.max_vehicles, rec.sumo_cpu_s
@@ -105,7 +123,7 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
     }
     let mut config = a.scenario.load()?;
     if let Some(cfg) = &a.sumo {
-        config = with_sumo(config, cfg, a.sumo_begin, a.out.as_deref())?;
+        config = with_sumo(config, cfg, a.sumo_begin, a.out.as_deref(), a.quiet)?;
     }
     let sc = Arc::new(Scenario::new(&config)?);
     let hosting = match a.transport {

@@ -88,12 +88,13 @@ pub fn begin_s(cfg: &Path) -> Result<f64, SumoError> {
 /// SUMO floating car data (the front bumper's x and y, SUMO's angle, the speed; the
 /// values exactly, in Rust's shortest round-trip form). If SUMO dies, the steps so far
 /// stay in `fcd` as a valid trace and the error names how SUMO ended and when.
+/// `progress` is told each step done, and how many there are (warm-up included).
 pub fn record_trace(
     cfg: &Path,
     fcd: &Path,
-    from_s: Option<f64>,
-    duration_s: f64,
+    (from_s, duration_s): (Option<f64>, f64),
     step_s: f64,
+    progress: &dyn Fn(u64, u64),
 ) -> Result<Recorded, SumoError> {
     let sumo = sumo_binary();
     version(&sumo)?;
@@ -122,7 +123,9 @@ pub fn record_trace(
     let mut rec = Recorded::default();
     let mut outcome = Ok(());
     for k in 0..=steps {
-        match traci.step() {
+        let done = traci.step();
+        progress(k + 1, steps + 1);
+        match done {
             Ok(_) if k < warmup => {}
             Ok(vs) => {
                 w.step(begin_ns + i128::from(k) * step_ns, &vs)?;

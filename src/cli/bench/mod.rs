@@ -149,7 +149,7 @@ fn measure_sumo(cfg: &std::path::Path, fcd: &std::path::Path, duration_s: f64, r
     let mut rec = v2x_sumo::launch::Recorded::default();
     for _ in 0..repeat {
         let (c0, w0) = (cpu_s(), std::time::Instant::now());
-        rec = v2x_sumo::launch::record_trace(cfg, fcd, None, duration_s, 0.1)?;
+        rec = v2x_sumo::launch::record_trace(cfg, fcd, (None, duration_s), 0.1, &|_, _| {})?;
         best_client = best_client.min(cpu_s() - c0);
         best_wall = best_wall.min(w0.elapsed().as_secs_f64());
         best_sumo = best_sumo.min(rec.sumo_cpu_s);
