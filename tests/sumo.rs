@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bin, finish, science, spawn, stderr, summary, v2x_on};
+use common::{bin, finish, require_sumo, science, spawn, stderr, summary, v2x_on};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -290,17 +290,6 @@ fn bad_traces_are_refused_with_what_is_wrong() {
     let o = run_direct(&d.path().join("count-out"), &["--config", &cfg]);
     let e = stderr(&o);
     assert!(!o.status.success() && e.contains("vehicles.count") && e.contains("2 vehicles"), "{e}");
-}
-
-/// `sumo` from the pinned wheel (`.ci/run` installs it): without it this test fails,
-/// naming it.
-fn require_sumo() {
-    let o = Command::new("sumo").arg("--version").output();
-    let v = o.map(|o| String::from_utf8_lossy(&o.stdout).into_owned()).unwrap_or_default();
-    assert!(
-        v.contains("Eclipse SUMO sumo 1.28.0"),
-        "SUMO 1.28.0 is needed (pip install eclipse-sumo==1.28.0; .ci/run installs it): `sumo --version` said {v:?}"
-    );
 }
 
 #[test]

@@ -6,30 +6,23 @@
 
 mod common;
 
-use common::{bin, root, stderr};
+use common::{bin, require_sumo, root, stderr};
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::process::Command;
 use v2x_sumo::traci::{Traci, TraciError, VehicleState};
 
-/// `sumo` 1.28.0 on the PATH, or this test fails naming it.
-fn require_sumo() {
-    let o = Command::new("sumo").arg("--version").output();
-    let v = o.map(|o| String::from_utf8_lossy(&o.stdout).into_owned()).unwrap_or_default();
-    assert!(
-        v.contains("Eclipse SUMO sumo 1.28.0"),
-        "SUMO 1.28.0 is needed (pip install eclipse-sumo==1.28.0; .ci/run installs it): `sumo --version` said {v:?}"
-    );
-}
+/// An FCD trace: time [ms] → SUMO id → (x, y, angle, speed).
+type Fcd = BTreeMap<i64, BTreeMap<String, [f64; 4]>>;
 
-/// An FCD file read with a parser of its own: time [ms] → id → (x, y, angle, speed).
-fn fcd(path: &Path) -> BTreeMap<i64, BTreeMap<String, [f64; 4]>> {
+/// An FCD file read with a parser of its own.
+fn fcd(path: &Path) -> Fcd {
     let text = std::fs::read_to_string(path).unwrap();
     let attr = |l: &str, k: &str| -> Option<String> {
         let i = l.find(&format!(" {k}=\""))? + k.len() + 3;
         Some(l[i..i + l[i..].find('"')?].to_string())
     };
-    let mut out: BTreeMap<i64, BTreeMap<String, [f64; 4]>> = BTreeMap::new();
+    let mut out: Fcd = BTreeMap::new();
     let mut t = 0;
     for l in text.lines() {
         if l.contains("<timestep ") {
@@ -41,6 +34,24 @@ fn fcd(path: &Path) -> BTreeMap<i64, BTreeMap<String, [f64; 4]>> {
         }
     }
     out
+}
+
+/// Every step of `ours` holds the vehicles of the same step of `theirs`, each within
+/// SUMO's two decimals (ours has the values exactly); the samples compared.
+fn same_fcd(ours: &Fcd, theirs: &Fcd) -> usize {
+    let mut samples = 0;
+    for (t, vs) in ours {
+        let them = theirs.get(t).unwrap_or_else(|| panic!("no step at {t} ms in the reference"));
+        assert_eq!(vs.keys().collect::<Vec<_>>(), them.keys().collect::<Vec<_>>(), "the vehicles at {t} ms");
+        for (id, a) in vs {
+            let b = them[id];
+            for k in 0..4 {
+                assert!((a[k] - b[k]).abs() <= 0.005 + 1e-9, "{id} at {t} ms: {a:?} against {b:?}");
+            }
+            samples += 1;
+        }
+    }
+    samples
 }
 
 #[test]
@@ -71,19 +82,7 @@ fn the_trace_recorded_over_traci_equals_sumos_own_fcd_output() {
     assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
     let (ours, theirs) = (fcd(&out.join("sumo.fcd.xml")), fcd(&own));
     assert_eq!(ours.len(), 202, "0.0 s to 20.1 s");
-    let mut samples = 0;
-    for (t, vs) in &ours {
-        let them = &theirs[t];
-        assert_eq!(vs.keys().collect::<Vec<_>>(), them.keys().collect::<Vec<_>>(), "the vehicles at {t} ms");
-        for (id, a) in vs {
-            let b = them[id];
-            // SUMO's FCD has 2 decimals; ours the values exactly.
-            for k in 0..4 {
-                assert!((a[k] - b[k]).abs() <= 0.005 + 1e-9, "{id} at {t} ms: {a:?} against SUMO's {b:?}");
-            }
-            samples += 1;
-        }
-    }
+    let samples = same_fcd(&ours, &theirs);
     assert!(samples > 3000, "{samples} samples compared");
 }
 
@@ -112,18 +111,7 @@ fn a_warm_up_before_sumo_begin_reproduces_the_shipped_highway_trace() {
     let (ours, theirs) = (fcd(&out.join("sumo.fcd.xml")), fcd(&shipped));
     assert_eq!(ours.keys().next(), Some(&150_000), "the recording starts at 150 s");
     assert_eq!(ours.len(), 22);
-    let mut samples = 0;
-    for (t, vs) in &ours {
-        let them = &theirs[t];
-        assert_eq!(vs.keys().collect::<Vec<_>>(), them.keys().collect::<Vec<_>>(), "the vehicles at {t} ms");
-        for (id, a) in vs {
-            let b = them[id];
-            for k in 0..4 {
-                assert!((a[k] - b[k]).abs() <= 0.005 + 1e-9, "{id} at {t} ms: {a:?} against the shipped {b:?}");
-            }
-            samples += 1;
-        }
-    }
+    let samples = same_fcd(&ours, &theirs);
     assert!(samples > 22 * 200, "{samples} samples compared");
     // A start before the configuration's begin is refused, naming both.
     let o = Command::new(bin())

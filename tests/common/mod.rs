@@ -184,3 +184,14 @@ pub fn write(dir: &Path, name: &str, text: &str) -> String {
     std::fs::write(&p, text).unwrap();
     p.to_str().unwrap().to_string()
 }
+
+/// `sumo` 1.28.0 from the pinned wheel on the PATH (`.ci/run` installs it): without it a
+/// test fails, naming it.
+pub fn require_sumo() {
+    let o = Command::new("sumo").arg("--version").output();
+    let v = o.map(|o| String::from_utf8_lossy(&o.stdout).into_owned()).unwrap_or_default();
+    assert!(
+        v.contains("Eclipse SUMO sumo 1.28.0"),
+        "SUMO 1.28.0 is needed (pip install eclipse-sumo==1.28.0; .ci/run installs it): `sumo --version` said {v:?}"
+    );
+}
