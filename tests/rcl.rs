@@ -9,6 +9,9 @@
 //!   its /state follows the path through the map-to-area transform, its beacons and
 //!   payloads reach a vehicle in range byte for byte, it decodes its neighbours, and
 //!   the replay of the run on the direct transport gives identical outputs.
+//! * The same stack is an ego on SUMO's roads (`run --sumo`, `sumo_id`): its pose is
+//!   pushed into SUMO each step, SUMO's traffic queues behind it where it stops, and
+//!   the live run replays exactly without SUMO.
 //! * An rclpy observer decodes every user-facing topic and finds every node and topic
 //!   type through the graph API (`ros2 node list`, `ros2 topic list -t`).
 //!
@@ -591,4 +594,74 @@ fn an_etsi_stack_sends_a_denm_over_udp_msgs_and_another_receives_the_same_bytes(
 
 fn data_hex(d: &[u8]) -> String {
     d.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+#[test]
+fn an_rclpy_ego_on_sumos_roads_holds_sumos_traffic_up_and_the_run_replays_without_sumo() {
+    if !inside_lo_netns("an_rclpy_ego_on_sumos_roads_holds_sumos_traffic_up_and_the_run_replays_without_sumo") {
+        return;
+    }
+    let Some(st) = stack() else { return };
+    common::require_sumo();
+    let d = tempfile::tempdir().unwrap();
+    // The stack stands still at (-100, 0) in its map; the transform puts it at
+    // x = 200 m on the middle eastbound lane (y = -4.8 m) of the highway, where SUMO's
+    // vehicle we1.0 (the first of that lane's flow) is the ego.
+    let cfg = common::write(
+        d.path(),
+        "ego.toml",
+        "seed = 7\nduration_s = 30.0\nwarmup_s = 0.5\n[[vehicles.external]]\nid = \"ego\"\nsumo_id = \"we1.0\"\noffset_x_m = 300.0\noffset_y_m = -4.8\n[external]\nfirst_pose_timeout_s = 30.0\n",
+    );
+    let out = d.path().join("run");
+    let sumocfg = root().join("config/sumo/highway/highway-20.6.sumocfg");
+    let mut c = v2x_on(216, &["run", "--config", &cfg, "--pace", "realtime", "-q", "--out", out.to_str().unwrap()]);
+    c.arg("--sumo").arg(&sumocfg);
+    let emu = spawn(c);
+    let args: Vec<String> =
+        ["--id", "ego", "--path", "line", "--speed", "0", "--payload-every", "0", "--timeout", "90"]
+            .map(String::from)
+            .into();
+    let py = spawn(python(&st, 216, "examples/external_vehicle.py", &args));
+    // A ROS 2 user watching /v2x/scenario sees SUMO's vehicles as they enter and leave.
+    let watch_report = d.path().join("scenario.json");
+    let watch_args = vec!["--seconds".to_string(), "40".into(), "--report".into(), watch_report.display().to_string()];
+    let watch = spawn(python(&st, 216, "tests/rcl/scenario_watch.py", &watch_args));
+    let e = finish(emu, Duration::from_secs(120));
+    let p = finish(py, Duration::from_secs(60));
+    let w = finish(watch, Duration::from_secs(60));
+    ok(&e, "v2x-emu run --sumo");
+    ok(&p, "the rclpy stack");
+    ok(&w, "the rclpy /v2x/scenario watcher");
+    let seen = json(&watch_report);
+    let seen = seen.as_array().unwrap();
+    let ids = |i: usize| seen[i]["ids"].as_array().unwrap().len();
+    assert!(seen.len() >= 5, "{} announcements of /v2x/scenario", seen.len());
+    assert!(ids(seen.len() - 1) > ids(0) + 10, "the announced vehicles grow as SUMO's enter: {seen:?}");
+    assert!(
+        seen.iter().all(|a| !a["ids"].as_array().unwrap().iter().any(|i| i == "we1.0")),
+        "the ego is no trace vehicle"
+    );
+    // SUMO drove everything but the ego (not in the trace: its poses are the inputs).
+    let fcd = std::fs::read_to_string(out.join("sumo.fcd.xml")).unwrap();
+    assert!(!fcd.contains("id=\"we1.0\""), "the ego is the external node, not a trace vehicle");
+    let attr = |l: &str, k: &str| -> f64 {
+        let i = l.find(&format!(" {k}=\"")).unwrap() + k.len() + 3;
+        l[i..i + l[i..].find('"').unwrap()].parse().unwrap()
+    };
+    let (mut t, mut crawling) = (0.0, 0);
+    for l in fcd.lines() {
+        if l.contains("<timestep ") {
+            t = attr(l, "time");
+        } else if l.contains("<vehicle ") && t >= 20.0 {
+            let (x, y, v) = (attr(l, "x"), attr(l, "y"), attr(l, "speed"));
+            crawling += usize::from((y + 4.8).abs() < 1.0 && (50.0..200.0).contains(&x) && v < 2.0);
+        }
+    }
+    // (SUMO alone, this lane flows freely: tests/traci.rs.)
+    assert!(crawling > 50, "SUMO's traffic queues behind the ego: {crawling} crawling samples");
+    let rec = std::fs::read_to_string(out.join("external_inputs.jsonl")).unwrap();
+    assert!(rec.lines().filter(|l| l.contains("\"pose\"")).count() > 100, "the ego's poses are recorded");
+    let o = common::replay_without_sumo(&out, &d.path().join("replay"));
+    ok(&o, "the replay");
+    assert!(String::from_utf8_lossy(&o.stdout).contains("is exact"), "{}", String::from_utf8_lossy(&o.stdout));
 }

@@ -285,11 +285,11 @@ fn bad_traces_are_refused_with_what_is_wrong() {
     let cfg = common::write(
         d.path(),
         "count.toml",
-        "[vehicles]\ncount = 5\nmobility = \"sumo-trace\"\n[vehicles.trace]\nfile = \"count.xml\"\n",
+        "[vehicles]\ncount = 1\nmobility = \"sumo-trace\"\n[vehicles.trace]\nfile = \"count.xml\"\n",
     );
     let o = run_direct(&d.path().join("count-out"), &["--config", &cfg]);
     let e = stderr(&o);
-    assert!(!o.status.success() && e.contains("vehicles.count") && e.contains("2 vehicles"), "{e}");
+    assert!(!o.status.success() && e.contains("vehicles.count") && e.contains("at least the trace's 2"), "{e}");
 }
 
 #[test]
@@ -308,15 +308,7 @@ fn run_sumo_records_the_trace_so_the_replay_needs_no_sumo_and_sumo_failures_are_
     assert!(trace.keys().any(|&t| t == 4000), "the trace covers the run");
     // The replay runs without SUMO: a `sumo` that does not exist.
     let b = d.path().join("b");
-    let o = Command::new(bin())
-        .args(["run", "--transport", "direct", "--quiet", "--replay"])
-        .arg(&a)
-        .arg("--out")
-        .arg(&b)
-        .env("PATH", "/nonexistent")
-        .env("SUMO_BINARY", "/nonexistent/sumo")
-        .output()
-        .unwrap();
+    let o = common::replay_without_sumo(&a, &b);
     assert!(o.status.success(), "{}", stderr(&o));
     for f in ["timeseries.csv", "nodes.csv", "delay_cdf.csv"] {
         assert_eq!(std::fs::read(a.join(f)).unwrap(), std::fs::read(b.join(f)).unwrap(), "{f} replays");

@@ -68,7 +68,7 @@ fn the_trace_recorded_over_traci_equals_sumos_own_fcd_output() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stderr(&o).contains("SUMO over TraCI: 202 steps"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("SUMO: 201 steps in lock step"), "{}", stderr(&o));
     // SUMO on the same configuration, alone, writing its own FCD.
     let own = d.path().join("own.fcd.xml");
     let s = Command::new("sumo")
@@ -81,7 +81,7 @@ fn the_trace_recorded_over_traci_equals_sumos_own_fcd_output() {
         .unwrap();
     assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
     let (ours, theirs) = (fcd(&out.join("sumo.fcd.xml")), fcd(&own));
-    assert_eq!(ours.len(), 202, "0.0 s to 20.1 s");
+    assert_eq!(ours.len(), 201, "0.0 s to 20.0 s: the steps the run needed");
     let samples = same_fcd(&ours, &theirs);
     assert!(samples > 3000, "{samples} samples compared");
 }
@@ -110,9 +110,9 @@ fn a_warm_up_before_sumo_begin_reproduces_the_shipped_highway_trace() {
     std::fs::write(&shipped, z.stdout).unwrap();
     let (ours, theirs) = (fcd(&out.join("sumo.fcd.xml")), fcd(&shipped));
     assert_eq!(ours.keys().next(), Some(&150_000), "the recording starts at 150 s");
-    assert_eq!(ours.len(), 22);
+    assert_eq!(ours.len(), 21, "150.0 s to 152.0 s: the steps the run needed");
     let samples = same_fcd(&ours, &theirs);
-    assert!(samples > 22 * 200, "{samples} samples compared");
+    assert!(samples > 21 * 200, "{samples} samples compared");
     // A start before the configuration's begin is refused, naming both.
     let o = Command::new(bin())
         .args(["run", "--transport", "direct", "--quiet", "--duration", "2", "--sumo-begin=-5", "--out"])
@@ -192,7 +192,7 @@ fn sumo_killed_mid_run_is_named_and_the_trace_so_far_stays_valid() {
     let cfg = root().join("config/sumo/highway/highway-20.6.sumocfg");
     let out = d.path().join("out");
     let run = Command::new(bin())
-        .args(["run", "--transport", "direct", "--quiet", "--duration", "3600", "--out"])
+        .args(["run", "--transport", "direct", "--quiet", "--duration", "3600", "--sumo-slots", "2000", "--out"])
         .arg(&out)
         .arg("--sumo")
         .arg(&cfg)

@@ -31,12 +31,12 @@ pub(crate) fn cmd_layout(a: LayoutArgs) -> Result<()> {
             ((k.x_m, k.y_m), (k.vx_mps, k.vy_mps))
         })
         .collect();
-    let extent_m = sc.trace.as_ref().map(|t| t.index.extent_m);
+    let extent_m = sc.trace.as_ref().map(|t| t.info.extent_m);
     let title = match &sc.trace {
         Some(t) => format!(
             "{} vehicles in a SUMO trace ({} at t = 0), {} RSUs (seed {})",
-            sc.emulated,
-            t.index.vehicles.iter().filter(|v| v.first == v2x_core::time::SimTime::ZERO).count(),
+            t.roster().entered(),
+            (0..sc.emulated).filter(|&j| sc.present(j, v2x_core::time::SimTime::ZERO)).count(),
             sc.rsus,
             sc.seed
         ),

@@ -13,53 +13,78 @@ use v2x_core::scenario::Scenario;
 use v2x_emu::lab::output::{write_outputs, Summary};
 use v2x_ros2::{self as ros2};
 
-/// The scenario with its vehicles driven by SUMO's trace of `cfg`, which SUMO writes
-/// into the run's output directory (`sumo.fcd.xml`).
+/// A run driven by SUMO in lock step (`--sumo SUMOCFG`): the scenario on SUMO's
+/// network, and its live trace, which steps SUMO as the run reads on and writes what
+/// SUMO gives into the outputs (`sumo.fcd.xml`).
+struct WithSumo {
+    config: v2x_core::config::Config,
+    trace: v2x_core::trace::Trace,
+    stats: Arc<std::sync::Mutex<v2x_sumo::live::LiveStats>>,
+}
+
 fn with_sumo(
     mut config: v2x_core::config::Config,
     cfg: &std::path::Path,
-    from_s: Option<f64>,
+    (from_s, slots): (Option<f64>, Option<u32>),
     out: Option<&std::path::Path>,
     quiet: bool,
-) -> Result<v2x_core::config::Config> {
+) -> Result<WithSumo> {
     let Some(out) = out else {
-        bail!("--sumo records SUMO's trace into the run's outputs: give --out DIR");
+        bail!("--sumo records what SUMO gives into the run's outputs, for its replay: give --out DIR");
     };
-    if !config.vehicles.external.is_empty() {
-        bail!("--sumo: SUMO runs before the emulation, so an external vehicle cannot drive on its roads yet (no TraCI lock step)");
-    }
     v2x_emu::lab::output::prepare_dir(out)?;
+    let out = std::path::absolute(out).with_context(|| format!("--out {}", out.display()))?;
     let fcd = out.join("sumo.fcd.xml");
-    eprintln!("running SUMO on {} for {} s ...", cfg.display(), config.duration_s);
-    // SUMO's steps, warm-up included (an hour of a city takes minutes).
-    let bar = super::progress_bar(quiet, 0.0).inspect(|b| {
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} SUMO steps  [{elapsed_precise}, eta {eta}]")
-                .expect("valid template"),
-        );
-    });
-    let progress = |k: u64, n: u64| {
-        if let Some(b) = &bar {
-            b.set_length(n);
-            b.set_position(k);
+    let step_s = 0.1;
+    let slots = if let Some(n) = slots {
+        n as usize
+    } else {
+        // A dry run (SUMO alone) counts the vehicles that enter; an ego may hold traffic
+        // back, rarely forward: a margin.
+        if !quiet {
+            eprintln!("counting the vehicles SUMO lets enter in {} s (a dry run) ...", config.duration_s);
         }
+        let dry = out.join(".sumo-dry.fcd.xml");
+        let rec = v2x_sumo::launch::record_trace(cfg, &dry, (from_s, config.duration_s), step_s, &|_, _| {});
+        let _ = std::fs::remove_file(&dry);
+        let n = rec?.entered;
+        n + (n / 4).max(4)
     };
-    let rec = v2x_sumo::launch::record_trace(cfg, &fcd, (from_s, config.duration_s), 0.1, &progress);
-    if let Some(b) = &bar {
-        b.finish_and_clear();
+    let egos: Vec<(v2x_core::protocol::NodeId, String)> = config
+        .vehicles
+        .external
+        .iter()
+        .enumerate()
+        .filter_map(|(i, e)| e.sumo_id.clone().map(|s| ((slots + i) as v2x_core::protocol::NodeId, s)))
+        .collect();
+    let roster = Arc::new(v2x_core::trace::Roster::new(slots));
+    let opts = v2x_sumo::live::LiveOptions {
+        cfg: cfg.to_path_buf(),
+        fcd: fcd.clone(),
+        from_s,
+        duration_s: config.duration_s,
+        step_s,
+        slots,
+        egos,
+    };
+    let (live, info) = v2x_sumo::live::Live::start(&opts, Arc::clone(&roster))?;
+    let stats = live.stats();
+    if !quiet {
+        eprintln!(
+            "SUMO in lock step: {} node ids for its vehicles, network x [{:.1}, {:.1}] m, y [{:.1}, {:.1}] m",
+            slots, info.extent_m[0], info.extent_m[2], info.extent_m[1], info.extent_m[3]
+        );
     }
-    let rec = rec?;
-    eprintln!(
-        "SUMO over TraCI: {} steps, {} vehicle samples, at most {} vehicles at once, SUMO's CPU {:.2} s",
-        rec.steps, rec.samples, rec.max_vehicles, rec.sumo_cpu_s
-    );
     config.vehicles.mobility = v2x_core::config::MobilityModel::SumoTrace;
-    config.vehicles.count = 0;
+    config.vehicles.count = slots as u32;
     config.vehicles.positions.clear();
-    config.vehicles.trace =
-        v2x_core::config::TraceConfig { file: fcd.display().to_string(), sha256: String::new(), begin_s: None };
-    v2x_record::files::locate_trace(&mut config, std::path::Path::new(""))?;
-    Ok(config)
+    config.vehicles.trace = v2x_core::config::TraceConfig {
+        file: fcd.display().to_string(),
+        extent_m: Some(info.extent_m),
+        ..Default::default()
+    };
+    let trace = v2x_core::trace::Trace::with_roster(info, Box::new(live), roster);
+    Ok(WithSumo { config, trace, stats })
 }
 
 #[derive(Args)]
@@ -81,13 +106,18 @@ pub(crate) struct RunArgs {
     /// external_inputs.jsonl (with --replay, default DIR/replay).
     #[arg(long)]
     pub(crate) out: Option<PathBuf>,
-    /// Drive the vehicles with SUMO: run the pinned `sumo` on this .sumocfg, stepped
-    /// every 100 ms over TraCI on 127.0.0.1 for the run's span, record every vehicle's
-    /// state into the outputs as a trace (sumo.fcd.xml), and run on it
-    /// (vehicles.mobility = "sumo-trace"). SUMO runs first, not in lock step with the
-    /// emulation.
+    /// Drive the vehicles with SUMO in lock step: run the pinned `sumo` on this
+    /// .sumocfg over TraCI on 127.0.0.1, stepped every 100 ms as the run reaches each
+    /// step (the run is the clock; --pace applies), with each SUMO vehicle a node while
+    /// it is on the roads. What SUMO gives is written into the outputs as a trace
+    /// (sumo.fcd.xml), so --replay needs no SUMO. An external vehicle with `sumo_id`
+    /// is an ego: its pose is pushed into SUMO each step.
     #[arg(long, value_name = "SUMOCFG", conflicts_with = "replay")]
     pub(crate) sumo: Option<PathBuf>,
+    /// With --sumo: node ids for SUMO's vehicles, the most that may enter during the run
+    /// (default: counted by a dry run of SUMO alone, plus a quarter, at least 4).
+    #[arg(long, value_name = "N", requires = "sumo")]
+    pub(crate) sumo_slots: Option<u32>,
     /// With --sumo: the SUMO instant where the recording and the emulation start [s]
     /// (default the .sumocfg's <begin>); SUMO simulates the time before it as warm-up.
     #[arg(long, value_name = "S", requires = "sumo")]
@@ -121,11 +151,15 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
     if let Some(dir) = &a.replay {
         return cmd_replay(dir, &a);
     }
-    let mut config = a.scenario.load()?;
-    if let Some(cfg) = &a.sumo {
-        config = with_sumo(config, cfg, a.sumo_begin, a.out.as_deref(), a.quiet)?;
-    }
-    let sc = Arc::new(Scenario::new(&config)?);
+    let config = a.scenario.load()?;
+    let (sc, sumo) = match &a.sumo {
+        Some(cfg) => {
+            let w = with_sumo(config, cfg, (a.sumo_begin, a.sumo_slots), a.out.as_deref(), a.quiet)?;
+            (Arc::new(Scenario::with_trace(&w.config, w.trace)?), Some(w.stats))
+        }
+        None => (Arc::new(Scenario::new(&config)?), None),
+    };
+    let config = sc.config().clone();
     let hosting = match a.transport {
         TransportArg::Direct => v2x_core::budget::Hosting::Direct,
         TransportArg::Ros2 => v2x_core::budget::Hosting::Ros2 { hosted: sc.nodes() },
@@ -146,9 +180,14 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
     let sinks = a.surface.sinks(&sc, a.out.as_ref())?;
     let stop = stop_on_signals("finishing the run and writing partial outputs");
     let bar = progress_bar(a.quiet, config.duration_s);
+    let live = sumo.as_ref().and(sc.trace.clone());
     let show = |t: v2x_core::time::SimTime| {
         if let Some(b) = &bar {
             b.set_position((t.as_secs_f64() * 1000.0) as u64);
+        }
+        if live.as_ref().is_some_and(|t| t.roster().failed()) {
+            // SUMO failed: the run ends here, its outputs partial.
+            stop.store(true, Ordering::Relaxed);
         }
     };
     let (result, transport_stats, failure) = match a.transport {
@@ -179,6 +218,26 @@ pub(crate) fn cmd_run(a: RunArgs) -> Result<()> {
     };
     if let Some(b) = bar {
         b.finish_and_clear();
+    }
+    if let (Some(trace), Some(stats)) = (&live, &sumo) {
+        let closed = trace.close();
+        if let Some(e) = trace.error() {
+            if let Some(dir) = &a.out {
+                write_outputs(dir, &result, Vec::new())?;
+            }
+            bail!("{e} (the outputs so far are written, marked partial; sumo.fcd.xml holds the steps SUMO gave, and sumo.log what it said)");
+        }
+        closed.map_err(|e| anyhow::anyhow!(e))?;
+        if !a.quiet {
+            let s = *stats.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+            eprintln!(
+                "SUMO: {} steps in lock step, {} vehicles entered, {:.3} s in its steps over TraCI, its CPU {:.2} s",
+                s.steps,
+                trace.roster().entered(),
+                s.sumo_wall_s,
+                s.sumo_cpu_s
+            );
+        }
     }
     finish_run(result, transport_stats, failure, a.out.as_ref(), a.quiet)
 }

@@ -218,13 +218,16 @@ impl Summary {
             rsus: sc.rsus,
             radius_m: sc.grid.radius_m,
             duration_s: sc.config().duration_s,
-            trace: sc.trace.as_ref().map(|t| TraceSummary {
-                file: c.vehicles.trace.file.clone(),
-                sha256: t.index.sha256.clone(),
-                begin_s: t.index.begin_s,
-                vehicles: t.index.vehicles.len(),
-                steps: t.index.steps,
-                max_per_step: t.index.max_per_step,
+            trace: sc.trace.as_ref().map(|t| {
+                let tally = t.tally();
+                TraceSummary {
+                    file: c.vehicles.trace.file.clone(),
+                    sha256: tally.sha256,
+                    begin_s: t.info.begin_s,
+                    vehicles: t.roster().entered(),
+                    steps: tally.steps,
+                    max_per_step: tally.max_per_step,
+                }
             }),
             seed: sc.seed,
             transport: r.transport.name(),
@@ -309,10 +312,11 @@ impl Summary {
             self.rsus,
             match &self.trace {
                 Some(t) => format!(
-                    "SUMO trace {} (at most {} at once)",
+                    "SUMO trace {} ({} of its vehicles in the run, at most {} at once)",
                     std::path::Path::new(&t.file)
                         .file_name()
                         .map_or(t.file.clone(), |n| n.to_string_lossy().into_owned()),
+                    t.vehicles,
                     t.max_per_step
                 ),
                 None => format!("R = {} m", self.radius_m),
@@ -520,7 +524,7 @@ fn csv_bytes<T: Serialize>(rows: impl IntoIterator<Item = T>) -> anyhow::Result<
 /// `nodes.csv` of a run on a trace: each trace vehicle's SUMO id and the instants it is
 /// present ([first, last], simulated time) in three more columns (empty for RSUs and
 /// external vehicles).
-fn with_trace_columns(nodes: &[u8], ix: &v2x_core::trace::TraceIndex) -> anyhow::Result<Vec<u8>> {
+fn with_trace_columns(nodes: &[u8], trace: &v2x_core::trace::Trace) -> anyhow::Result<Vec<u8>> {
     let mut r = csv::Reader::from_reader(nodes);
     let mut w = csv::Writer::from_writer(Vec::new());
     let mut header = r.headers()?.clone();
@@ -528,11 +532,13 @@ fn with_trace_columns(nodes: &[u8], ix: &v2x_core::trace::TraceIndex) -> anyhow:
     w.write_record(&header)?;
     for (j, row) in r.records().enumerate() {
         let mut row = row?;
-        match ix.vehicles.get(j) {
-            Some(v) => {
-                row.extend([v.name.clone(), format!("{}", v.first.as_secs_f64()), format!("{}", v.last.as_secs_f64())]);
+        let j = j as v2x_core::protocol::NodeId;
+        match (trace.roster().name(j), trace.roster().span(j)) {
+            (Some(name), Some((first, last))) => {
+                row.extend([name, format!("{}", first.as_secs_f64()), format!("{}", last.as_secs_f64())]);
             }
-            None => row.extend(["", "", ""]),
+            // A slot no vehicle took (a live run's), an RSU, an external vehicle.
+            _ => row.extend(["", "", ""]),
         }
         w.write_record(&row)?;
     }
@@ -555,7 +561,7 @@ pub fn render(r: &RunResult) -> anyhow::Result<(Summary, Vec<OutputFile>)> {
     let sc = r.scenario.clone();
     let nodes = csv_bytes(r.metrics.node_rows(move |j| sc.node_name(j)))?;
     let nodes = match &r.scenario.trace {
-        Some(t) => with_trace_columns(&nodes, &t.index)?,
+        Some(t) => with_trace_columns(&nodes, t)?,
         None => nodes,
     };
     let (scenario, record) = v2x_record::inputs::render_files(&r.scenario, &r.inputs, r.end(), r.partial)?;

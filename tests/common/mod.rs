@@ -195,3 +195,18 @@ pub fn require_sumo() {
         "SUMO 1.28.0 is needed (pip install eclipse-sumo==1.28.0; .ci/run installs it): `sumo --version` said {v:?}"
     );
 }
+
+/// `run --replay rec --out out` on the direct transport with no SUMO to be found (a
+/// `sumo` that does not exist, and no PATH): a replay of a SUMO run must not need it.
+/// Its stdout says whether the replay is exact.
+pub fn replay_without_sumo(rec: &Path, out: &Path) -> Output {
+    Command::new(bin())
+        .args(["run", "--transport", "direct", "--replay"])
+        .arg(rec)
+        .arg("--out")
+        .arg(out)
+        .env("PATH", "/nonexistent")
+        .env("SUMO_BINARY", "/nonexistent/sumo")
+        .output()
+        .unwrap()
+}

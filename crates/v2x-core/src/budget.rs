@@ -139,12 +139,17 @@ pub fn estimate(sc: &Scenario, layout: Hosting) -> MemoryEstimate {
         // The index (a name and an interval per vehicle, and the reader's id map), and
         // the window of steps held (a present vehicle needs its step and the next; a few
         // steps at most, of the largest step's samples), plus the reader's buffers.
-        let tv = t.index.vehicles.len() as u64;
-        let names: u64 = t.index.vehicles.iter().map(|v| v.name.len() as u64).sum();
+        // (A live trace is not known yet: its slots, each with a 32-byte name, all present.)
+        let tv = t.slots() as u64;
+        let (names, per_step): (u64, u64) = if t.roster().is_complete() {
+            (t.roster().names().iter().map(|n| n.len() as u64).sum(), u64::from(t.tally().max_per_step))
+        } else {
+            (32 * tv, tv)
+        };
         let sample = std::mem::size_of::<crate::trace::TraceSample>() as u64;
         parts.push((
-            format!("trace ({tv} vehicles, {} at most per step)", t.index.max_per_step),
-            tv * 160 + 2 * names + 8 * u64::from(t.index.max_per_step) * sample + 4 * (64 << 10),
+            format!("trace ({tv} vehicles, {per_step} at most per step)"),
+            tv * 160 + 2 * names + 8 * per_step * sample + 4 * (64 << 10),
         ));
     }
     let ext = u64::from(sc.vehicles - sc.emulated);

@@ -256,11 +256,32 @@ impl Scenario {
     /// Validate and derive (a trace is opened with the reader the program installed:
     /// [`crate::trace::install_opener`]).
     pub fn new(config: &Config) -> Result<Scenario, ConfigError> {
+        Scenario::build(config, None)
+    }
+
+    /// Validate and derive, on a trace given (a live source's: SUMO stepped over TraCI
+    /// as the run goes) rather than opened from `vehicles.trace.file`.
+    pub fn with_trace(config: &Config, trace: crate::trace::Trace) -> Result<Scenario, ConfigError> {
+        Scenario::build(config, Some(trace))
+    }
+
+    fn build(config: &Config, live: Option<crate::trace::Trace>) -> Result<Scenario, ConfigError> {
         config.validate()?;
-        let (trace, filled) = match config.vehicles.mobility {
-            MobilityModel::SumoTrace => {
+        let (trace, filled) = match (config.vehicles.mobility, live) {
+            (MobilityModel::SumoTrace, Some(t)) => {
+                let (t, c) = crate::trace::adopt(config, t)?;
+                (Some(t), Some(c))
+            }
+            (MobilityModel::SumoTrace, None) => {
                 let (t, c) = crate::trace::load(config)?;
                 (Some(t), Some(c))
+            }
+            (_, Some(_)) => {
+                return Err(ConfigError::Range {
+                    key: "vehicles.mobility".into(),
+                    value: format!("{:?}", config.vehicles.mobility),
+                    allowed: "\"sumo-trace\" for a run driven by SUMO".into(),
+                })
             }
             _ => (None, None),
         };
@@ -269,14 +290,14 @@ impl Scenario {
         let rsu_positions = if c.rsus.positions.is_empty() {
             match (&trace, c.rsus.count) {
                 (_, 0) => Vec::new(),
-                (Some(t), _) => crate::trace::default_rsu_sites(&t.index),
+                (Some(t), _) => crate::trace::default_rsu_sites(&t.info),
                 (None, _) => grid.default_rsu_sites(),
             }
         } else {
             c.rsus.positions.iter().map(|p| (p[0], p[1])).collect()
         };
         let position_limit_m = match &trace {
-            Some(t) => crate::trace::position_limit_m(&t.index),
+            Some(t) => crate::trace::position_limit_m(&t.info),
             None => grid.radius_m * 1.001 + 1.0,
         };
         let static_positions = match c.vehicles.mobility {
@@ -422,16 +443,23 @@ impl Scenario {
         self.position_limit_m
     }
 
-    /// The trace vehicle `id` (None: not a trace vehicle).
-    pub fn trace_vehicle(&self, id: NodeId) -> Option<&crate::trace::TraceVehicle> {
-        self.trace.as_ref().and_then(|t| t.index.vehicles.get(id as usize))
+    /// Whether node `id` is a trace vehicle (a slot of the trace's roster).
+    pub fn is_trace_vehicle(&self, id: NodeId) -> bool {
+        self.trace.as_ref().is_some_and(|t| (id as usize) < t.slots())
+    }
+
+    /// A trace vehicle's first and last instants, final up to `through` at least
+    /// (`SimTime::MAX`: not entered, or not left, by then); None for any other node.
+    #[inline]
+    pub fn trace_span(&self, id: NodeId, through: SimTime) -> Option<(SimTime, SimTime)> {
+        self.trace.as_ref().and_then(|t| t.span(id, through))
     }
 
     /// Whether node `id` exists at `t`: a trace vehicle from its first trace instant to
     /// its last, every other node always.
     #[inline]
     pub fn present(&self, id: NodeId, t: SimTime) -> bool {
-        self.trace_vehicle(id).is_none_or(|v| v.present(t))
+        self.trace_span(id, t).is_none_or(|(a, b)| a <= t && t <= b)
     }
 
     /// Whether node `id` exists over [`from`, `to`] (a frame's receiver; an intended
@@ -439,7 +467,7 @@ impl Scenario {
     /// (its position is known) and leaves at or after `to`.
     #[inline]
     pub fn present_over(&self, id: NodeId, from: SimTime, to: SimTime) -> bool {
-        self.trace_vehicle(id).is_none_or(|v| v.first < from && to <= v.last)
+        self.trace_span(id, to).is_none_or(|(a, b)| a < from && to <= b)
     }
 
     /// Whether a node is an external vehicle.

@@ -89,7 +89,7 @@ pub type XY = (f64, f64);
 /// On a SUMO trace: no streets, and the trace's extent as the outline.
 pub fn area_lines(sc: &Scenario) -> (Vec<XY>, Vec<XY>) {
     if let Some(t) = &sc.trace {
-        let [x0, y0, x1, y1] = t.index.extent_m;
+        let [x0, y0, x1, y1] = t.info.extent_m;
         return (Vec::new(), vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1)]);
     }
     let g = &sc.grid;

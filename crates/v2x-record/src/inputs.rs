@@ -179,7 +179,12 @@ pub fn render_files(
     end: SimTime,
     partial: bool,
 ) -> Result<(String, String), RecordError> {
-    let toml = toml::to_string_pretty(sc.config()).map_err(|e| RecordError::Scenario {
+    let mut config = sc.config().clone();
+    if let Some(t) = sc.trace.as_ref().filter(|_| config.vehicles.trace.sha256.is_empty()) {
+        // A live trace's digest is known once its source has closed.
+        config.vehicles.trace.sha256 = t.tally().sha256;
+    }
+    let toml = toml::to_string_pretty(&config).map_err(|e| RecordError::Scenario {
         path: SCENARIO_FILE.into(),
         why: format!("serialising the scenario: {e}"),
     })?;

@@ -592,6 +592,7 @@ mod tests {
             offset_y_m: oy,
             yaw_rad: yaw,
             frame_id: None,
+            sumo_id: None,
         }
     }
 

@@ -4,9 +4,10 @@
 //! one of the run's outputs, so a replay needs no SUMO.
 //!
 //! SUMO is driven over TraCI ([`crate::traci`]): it simulates one step each time it is
-//! told to, and every vehicle's state after the step is written to the trace. The
-//! recording runs before the emulation, not in lock step with it: its traffic does not
-//! react to anything in the emulation (an external ego included).
+//! told to, and every vehicle's state after the step is written to the trace.
+//! [`record_trace`] runs SUMO alone, before any emulation (`run --sumo` counts the
+//! vehicles that enter with it, `bench --sumo` times it); a run steps SUMO in lock step
+//! with itself through [`crate::live`].
 
 use std::path::Path;
 use std::process::Command;
@@ -41,6 +42,16 @@ pub enum SumoError {
     /// The trace could not be written.
     #[error("{0}: {1}")]
     Write(String, String),
+    /// More vehicles entered than the run has node ids for.
+    #[error("SUMO's vehicle {id:?} entered at simulated time {at_s} s, but all {slots} node ids for SUMO's vehicles are taken: give `run --sumo-slots` the most vehicles that may enter during the run")]
+    Slots {
+        /// The node ids [ids].
+        slots: usize,
+        /// The vehicle that found none.
+        id: String,
+        /// When [s].
+        at_s: f64,
+    },
 }
 
 /// What a recording measured.
@@ -52,6 +63,8 @@ pub struct Recorded {
     pub samples: u64,
     /// The most vehicles in one step [vehicles].
     pub max_vehicles: usize,
+    /// Vehicles that entered within the run's duration (from `from_s`) [vehicles].
+    pub entered: usize,
     /// SUMO's CPU time, user and system, read just before it closed [s].
     pub sumo_cpu_s: f64,
 }
@@ -122,6 +135,7 @@ pub fn record_trace(
     let begin_ns = (begin * 1e9).round() as i128;
     let mut rec = Recorded::default();
     let mut outcome = Ok(());
+    let mut seen = std::collections::HashSet::new();
     for k in 0..=steps {
         let done = traci.step();
         progress(k + 1, steps + 1);
@@ -132,6 +146,9 @@ pub fn record_trace(
                 rec.steps += 1;
                 rec.samples += vs.len() as u64;
                 rec.max_vehicles = rec.max_vehicles.max(vs.len());
+                if ((k - warmup) as f64) * step_s <= duration_s + 1e-9 {
+                    seen.extend(vs.iter().map(|v| v.id.clone()));
+                }
             }
             Err(e) => {
                 outcome = Err(e);
@@ -140,6 +157,7 @@ pub fn record_trace(
         }
     }
     w.finish()?;
+    rec.entered = seen.len();
     rec.sumo_cpu_s = traci.sumo_cpu_s().unwrap_or(f64::NAN);
     outcome?;
     traci.close()?;
@@ -148,13 +166,13 @@ pub fn record_trace(
 }
 
 /// Writes SUMO floating car data, step by step.
-struct FcdWriter {
+pub(crate) struct FcdWriter {
     path: String,
     w: std::io::BufWriter<std::fs::File>,
 }
 
 impl FcdWriter {
-    fn create(path: &Path) -> Result<FcdWriter, SumoError> {
+    pub(crate) fn create(path: &Path) -> Result<FcdWriter, SumoError> {
         let f = std::fs::File::create(path).map_err(|e| SumoError::Write(path.display().to_string(), e.to_string()))?;
         let mut w = FcdWriter { path: path.display().to_string(), w: std::io::BufWriter::new(f) };
         w.put(format_args!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- written by v2x-emu from SUMO over TraCI -->\n<fcd-export>\n"))?;
@@ -167,7 +185,7 @@ impl FcdWriter {
     }
 
     /// One step at `t_ns` (nanoseconds of SUMO time).
-    fn step(&mut self, t_ns: i128, vs: &[crate::traci::VehicleState]) -> Result<(), SumoError> {
+    pub(crate) fn step(&mut self, t_ns: i128, vs: &[crate::traci::VehicleState]) -> Result<(), SumoError> {
         let (s, ns) = (t_ns.div_euclid(1_000_000_000), t_ns.rem_euclid(1_000_000_000));
         let frac = format!("{ns:09}");
         let frac = frac.trim_end_matches('0');
@@ -186,7 +204,7 @@ impl FcdWriter {
         self.put(format_args!("    </timestep>\n"))
     }
 
-    fn finish(mut self) -> Result<(), SumoError> {
+    pub(crate) fn finish(mut self) -> Result<(), SumoError> {
         use std::io::Write;
         self.put(format_args!("</fcd-export>\n"))?;
         self.w.flush().map_err(|e| SumoError::Write(self.path.clone(), e.to_string()))

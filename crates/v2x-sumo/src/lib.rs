@@ -6,6 +6,7 @@
 
 pub mod fcd;
 pub mod launch;
+pub mod live;
 pub mod traci;
 
 use v2x_core::trace::{StepSource, TraceIndex, TraceOpener, TraceRequest};

@@ -25,6 +25,10 @@ pub const API_VERSION: i32 = 22;
 
 const CMD_GETVERSION: u8 = 0x00;
 const CMD_SIMSTEP: u8 = 0x02;
+const CMD_GET_SIM_VARIABLE: u8 = 0xab;
+const RESPONSE_GET_SIM_VARIABLE: u8 = 0xbb;
+const VAR_NET_BOUNDING_BOX: u8 = 0x7c;
+const TYPE_POLYGON: u8 = 0x06;
 const CMD_CLOSE: u8 = 0x7f;
 const CMD_SET_VEHICLE_VARIABLE: u8 = 0xc4;
 const CMD_SUBSCRIBE_VEHICLE_VARIABLE: u8 = 0xd4;
@@ -174,6 +178,37 @@ impl Traci {
     /// The last instant SUMO completed [s].
     pub fn time_s(&self) -> f64 {
         self.time_s
+    }
+
+    /// The vehicles on the roads after the last step, in departure order.
+    pub fn vehicles(&self) -> &[String] {
+        &self.vehicles
+    }
+
+    /// The network's boundary (`simulation.getNetBoundary`): min x, min y, max x, max y
+    /// [m].
+    pub fn net_boundary(&mut self) -> Result<[f64; 4], TraciError> {
+        let mut p = vec![VAR_NET_BOUNDING_BOX];
+        put_str(&mut p, "");
+        let r = self.exchange(CMD_GET_SIM_VARIABLE, &p, "simulation.getNetBoundary")?;
+        let mut rd = Rd::new(&r);
+        let id = rd.command_header()?;
+        let (var, _obj, ty) = (rd.u8()?, rd.string()?, rd.u8()?);
+        if id != RESPONSE_GET_SIM_VARIABLE || var != VAR_NET_BOUNDING_BOX || ty != TYPE_POLYGON {
+            return Err(TraciError::Malformed(format!(
+                "simulation.getNetBoundary answered with command {id:#04x}, variable {var:#04x}, type {ty:#04x}"
+            )));
+        }
+        let n = rd.u8()?;
+        let mut b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+        for _ in 0..n {
+            let (x, y) = (rd.f64()?, rd.f64()?);
+            b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+        }
+        if n < 2 || !b.iter().all(|v| v.is_finite()) {
+            return Err(TraciError::Malformed(format!("a network boundary of {n} points: {b:?}")));
+        }
+        Ok(b)
     }
 
     /// SUMO's API version and identifier.

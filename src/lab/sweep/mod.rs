@@ -271,8 +271,12 @@ impl Point {
             c.vehicles.mobility = v2x_core::config::MobilityModel::SumoTrace;
             c.vehicles.count = 0;
             c.vehicles.positions.clear();
-            c.vehicles.trace =
-                v2x_core::config::TraceConfig { file: t.file.clone(), sha256: t.sha256.clone(), begin_s: None };
+            c.vehicles.trace = v2x_core::config::TraceConfig {
+                file: t.file.clone(),
+                sha256: t.sha256.clone(),
+                begin_s: None,
+                extent_m: None,
+            };
         } else {
             c.area.radius_m = self.radius_m;
             c.vehicles.count = self.vehicles;

@@ -71,14 +71,18 @@ pub fn read_traces(traces: &[String], dir: &Path, duration_s: f64) -> Result<Vec
             duration_s,
         };
         let trace = v2x_core::trace::open(&req).map_err(|e| err(i, t, format!("a readable SUMO FCD trace: {e}")))?;
-        let ix = &trace.index;
+        let ix = &trace.info;
+        let roster = trace.roster();
         let end = v2x_core::time::SimTime::from_secs_f64(duration_s);
-        let present_s: f64 = ix.vehicles.iter().map(|v| v.last.min(end).saturating_since(v.first).as_secs_f64()).sum();
+        let present_s: f64 = (0..roster.slots() as v2x_core::protocol::NodeId)
+            .filter_map(|j| roster.span(j))
+            .map(|(first, last)| last.min(end).saturating_since(first).as_secs_f64())
+            .sum();
         let axis = TraceAxis {
             label: label_of(&file),
             file: file.display().to_string(),
             sha256: ix.sha256.clone(),
-            vehicles: ix.vehicles.len(),
+            vehicles: roster.slots(),
             mean_present: (present_s / duration_s).round() as u32,
             max_present: ix.max_per_step,
         };

@@ -125,8 +125,10 @@ impl ChannelEngine {
         }
         if let Some(trace) = &self.sc.trace {
             // A trace vehicle hears a frame only if it entered before it starts.
-            for (m, v) in links.mw.iter_mut().zip(&trace.index.vehicles) {
-                if !(v.first < t && t <= v.last) {
+            trace.ensure(t);
+            let roster = trace.roster();
+            for (j, m) in links.mw.iter_mut().enumerate().take(trace.slots()) {
+                if !roster.span(j as NodeId).is_some_and(|(a, b)| a < t && t <= b) {
                     *m = 0.0;
                 }
             }
@@ -325,7 +327,7 @@ impl ChannelEngine {
         let vehicles = self.sc.vehicles as usize;
         let Links { mw, distance_m, los, outcome, sinr, sci } = &mut f.links;
         let sps = grant.zip(self.sps);
-        let gone = |j: usize| self.sc.trace_vehicle(j as NodeId).is_some_and(|v| t > v.last);
+        let gone = |j: usize| self.sc.trace_span(j as NodeId, t).is_some_and(|(_, last)| t > last);
         for j in 0..mw.len() {
             if j == tx || self.down[j] || gone(j) {
                 continue;
@@ -419,8 +421,10 @@ impl ChannelEngine {
                 let mut skip = std::mem::take(&mut self.skip);
                 skip.clear();
                 skip.extend_from_slice(&self.down);
-                for (j, v) in trace.index.vehicles.iter().enumerate() {
-                    skip[j] |= !(v.first < f.start && t <= v.last);
+                trace.ensure(t);
+                let roster = trace.roster();
+                for (j, s) in skip.iter_mut().enumerate().take(trace.slots()) {
+                    *s |= !roster.span(j as NodeId).is_some_and(|(a, b)| a < f.start && t <= b);
                 }
                 self.metrics.on_frame_end(&f.req.frame, f.tx, distance_m, outcome, &skip, f.start, t);
                 self.skip = skip;

@@ -23,6 +23,10 @@ impl ChannelEngine {
                 r.prev_kin = r.kin;
                 r.kin = k;
                 self.positions_at = None;
+                if let Some(t) = &self.sc.trace {
+                    // An ego on SUMO's roads: a live source pushes this pose into SUMO.
+                    t.roster().note_pose(from, &k);
+                }
             }
             Uplink::Tx(req) => {
                 if req.frame.kind == FrameKind::Denm && req.frame.origin == from && req.frame.attempt == 0 {
@@ -91,8 +95,9 @@ impl ChannelEngine {
         if self.down[from as usize] {
             return Err(UplinkError::Down(from));
         }
-        if let Some(v) = self.sc.trace_vehicle(from).filter(|v| !v.present(self.now)) {
-            return Err(UplinkError::Absent { node: from, first: v.first, last: v.last });
+        let now = self.now;
+        if let Some((first, last)) = self.sc.trace_span(from, now).filter(|&(a, b)| !(a <= now && now <= b)) {
+            return Err(UplinkError::Absent { node: from, first, last });
         }
         let bad = |field: &'static str, value: String, allowed: &'static str| {
             Err(UplinkError::OutOfRange { node: from, field, value, allowed })

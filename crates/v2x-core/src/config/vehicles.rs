@@ -82,6 +82,11 @@ pub struct TraceConfig {
     /// The trace instant that is simulated time 0 [s] (absent: the trace's first).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub begin_s: Option<f64>,
+    /// The area, `[min x, min y, max x, max y]` in the trace's frame [m] (absent: the
+    /// extent of the trace's positions). A live SUMO run sets its network's boundary, so
+    /// its replay has the same area.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub extent_m: Option<[f64; 4]>,
 }
 
 impl TraceConfig {
@@ -156,6 +161,16 @@ impl VehicleConfig {
                         "positions are only allowed with vehicles.mobility = \"static\"",
                     ));
                 }
+                if let Some([x0, y0, x1, y1]) = v.trace.extent_m {
+                    let ok = [x0, y0, x1, y1].iter().all(|c| c.is_finite() && c.abs() <= 1e7) && x0 <= x1 && y0 <= y1;
+                    if !ok {
+                        return Err(range_err(
+                            "vehicles.trace.extent_m",
+                            format!("[{x0}, {y0}, {x1}, {y1}]"),
+                            "[min x, min y, max x, max y] in metres, finite, |value| <= 1e7, min <= max",
+                        ));
+                    }
+                }
                 if let Some(b) = v.trace.begin_s {
                     within("vehicles.trace.begin_s", b, -1e9, 1e9)?;
                 }
@@ -225,6 +240,15 @@ impl VehicleConfig {
                     return Err(range_err(&key("frame_id"), format!("{f:?}"), "1 to 256 printable characters"));
                 }
             }
+            if let Some(f) = &e.sumo_id {
+                if f.is_empty() || f.len() > 256 || f.chars().any(char::is_control) {
+                    return Err(range_err(
+                        &key("sumo_id"),
+                        format!("{f:?}"),
+                        "a SUMO vehicle id: 1 to 256 printable characters",
+                    ));
+                }
+            }
             within(&key("offset_x_m"), e.offset_x_m, -1e6, 1e6)?;
             within(&key("offset_y_m"), e.offset_y_m, -1e6, 1e6)?;
             within(&key("yaw_rad"), e.yaw_rad, -std::f64::consts::TAU, std::f64::consts::TAU)?;
@@ -277,6 +301,12 @@ pub struct ExternalVehicle {
     /// run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub frame_id: Option<String>,
+    /// Its vehicle in SUMO's demand (`run --sumo`): SUMO does not drive it; its pose is
+    /// pushed into SUMO each step (`vehicle.moveToXY`), so SUMO's traffic reacts to it.
+    /// Its pose is in the SUMO network's frame after the offset and yaw above. Unset:
+    /// SUMO does not know it. Ignored by runs that do not start SUMO (a replay).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sumo_id: Option<String>,
 }
 
 impl ExternalVehicle {

@@ -189,8 +189,8 @@ pub struct Metrics {
     generated_in_window: u64,
     anomalies: u64,
     down: Vec<bool>,
-    /// Trace vehicles' presence, [first, last] instants (empty without a trace).
-    presence: Vec<(SimTime, SimTime)>,
+    /// The trace whose vehicles come and go (None: every node is always present).
+    trace: Option<std::sync::Arc<crate::trace::Trace>>,
     emulated: u32,
     stale_after: SimDuration,
     external: Vec<ExternalCounts>,
@@ -268,11 +268,7 @@ impl Metrics {
             generated_in_window: 0,
             anomalies: 0,
             down: vec![false; v],
-            presence: sc
-                .trace
-                .as_ref()
-                .map(|t| t.index.vehicles.iter().map(|v| (v.first, v.last)).collect())
-                .unwrap_or_default(),
+            trace: sc.trace.clone(),
             emulated: sc.emulated,
             stale_after: sc.external.stale_after,
             external: vec![ExternalCounts::default(); (sc.vehicles - sc.emulated) as usize],
@@ -281,8 +277,19 @@ impl Metrics {
     }
 
     /// When node `j` exists: [first, last] for a trace vehicle, always otherwise.
+    /// (As known now: after [`Metrics::finish`], final up to the end.)
     pub(crate) fn presence_of(&self, j: NodeId) -> (SimTime, SimTime) {
-        self.presence.get(j as usize).copied().unwrap_or((SimTime::ZERO, SimTime::MAX))
+        self.presence_at(j, SimTime::ZERO)
+    }
+
+    /// When node `j` exists, final up to `through` at least (a live trace reads on).
+    fn presence_at(&self, j: NodeId, through: SimTime) -> (SimTime, SimTime) {
+        self.trace.as_ref().and_then(|t| t.span(j, through)).unwrap_or((SimTime::ZERO, SimTime::MAX))
+    }
+
+    /// Trace vehicles (ids `0..traced()`; 0 without a trace) [vehicles].
+    pub(crate) fn traced(&self) -> usize {
+        self.trace.as_ref().map_or(0, |t| t.slots())
     }
 
     fn external_of(&mut self, node: NodeId) -> Option<&mut ExternalCounts> {
@@ -336,7 +343,11 @@ impl Metrics {
             return;
         }
         // A trace vehicle's beacon is evaluated if it stays over the whole deadline.
-        let stays = |j: usize| self.presence.get(j).is_none_or(|&(a, b)| a <= g && g + self.deadline <= b);
+        let through = g + self.deadline;
+        let trace = self.trace.clone();
+        let stays = move |j: usize| {
+            trace.as_ref().is_none_or(|t| t.span(j as NodeId, through).is_none_or(|(a, b)| a <= g && through <= b))
+        };
         let evaluated = g >= self.warmup && g + self.deadline <= self.end && stays(s as usize);
         if g >= self.warmup && g < self.end {
             self.generated_in_window += 1;
@@ -350,7 +361,7 @@ impl Metrics {
             }
             // Trace vehicles absent at any instant of [g, g + deadline] are no intended
             // receivers.
-            for (j, _) in self.presence.iter().enumerate().filter(|&(j, _)| !stays(j)) {
+            for j in (0..self.traced()).filter(|&j| !stays(j)) {
                 pairs[j] = 0;
             }
             if let Some(range) = self.awareness_m {
@@ -584,7 +595,7 @@ impl Metrics {
     /// Carrier sense at node `j` changed at `t`.
     pub fn on_busy(&mut self, j: NodeId, t: SimTime, busy: bool) {
         // A trace vehicle's radio counts only while it is present.
-        let (a, b) = self.presence_of(j);
+        let (a, b) = self.presence_at(j, t);
         let m = &mut self.busy[j as usize];
         if busy {
             m.since = Some(t);
@@ -615,7 +626,8 @@ impl Metrics {
     pub fn finish(&mut self, end: SimTime) {
         self.end = self.end.min(end);
         let end = self.end;
-        let presence: Vec<(SimTime, SimTime)> = (0..self.busy.len() as NodeId).map(|j| self.presence_of(j)).collect();
+        let presence: Vec<(SimTime, SimTime)> =
+            (0..self.busy.len() as NodeId).map(|j| self.presence_at(j, end)).collect();
         for (m, &(a, b)) in self.busy.iter_mut().zip(&presence) {
             if let Some(s) = m.since.take() {
                 add_busy(m, s.max(a), end.min(b).max(s.max(a)), self.warmup, self.end, self.cbr_window);

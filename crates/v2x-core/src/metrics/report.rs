@@ -303,7 +303,7 @@ impl Metrics {
         let wn = self.cbr_window.as_nanos().max(1);
         (0..n)
             .map(|k| {
-                if self.presence.is_empty() {
+                if self.traced() == 0 {
                     return self
                         .busy
                         .iter()
@@ -333,15 +333,14 @@ impl Metrics {
         if self.vehicles == 0 || span <= 0.0 {
             return 0.0;
         }
-        if self.presence.is_empty() {
+        if self.traced() == 0 {
             return self.generated_in_window as f64 / (f64::from(self.vehicles) * span);
         }
         // On a trace: per vehicle-second present.
-        let traced = self.presence.len();
-        let present: f64 = self
-            .presence
-            .iter()
-            .map(|&(a, b)| b.min(self.end).saturating_since(a.max(self.warmup)).as_secs_f64())
+        let traced = self.traced();
+        let present: f64 = (0..traced as NodeId)
+            .map(|j| self.presence_of(j))
+            .map(|(a, b)| b.min(self.end).saturating_since(a.max(self.warmup)).as_secs_f64())
             .sum::<f64>()
             + (self.vehicles as usize - traced) as f64 * span;
         if present <= 0.0 {

@@ -160,7 +160,7 @@ impl Vehicle {
                 Motion::External { next_poll: SimTime::ZERO + sc.external.poll, posed: false },
                 Kinematics::fixed(0.0, 0.0),
             ),
-            _ if sc.trace_vehicle(id).is_some() => {
+            _ if sc.is_trace_vehicle(id) => {
                 (Motion::Trace(Box::new(presence::TraceMotion::new(&sc, id))), Kinematics::fixed(0.0, 0.0))
             }
             Some(ps) => {
@@ -580,7 +580,11 @@ impl NodeMachine for Vehicle {
     }
 
     fn handle_step(&mut self, now: SimTime) {
-        if self.is_gone() || self.trace_dormant_at(now) {
+        if self.is_gone() {
+            return;
+        }
+        if self.trace_dormant_at(now) {
+            self.trace_poll(now);
             return;
         }
         self.step(now);

@@ -105,6 +105,9 @@ pub(super) struct ChannelSide {
     key: RunKey,
     /// Two processes holding the run's secret claimed one node: the run ends, tainted.
     conflict: Option<Ros2Error>,
+    /// The trace's presence as last announced on `/v2x/scenario` (a live trace's grows):
+    /// vehicles entered, and of them, those whose leave is known.
+    announced: (usize, usize),
 }
 
 impl ChannelSide {
@@ -144,7 +147,62 @@ impl ChannelSide {
             deliveries: Vec::new(),
             key,
             conflict: None,
+            announced: (0, 0),
         })
+    }
+
+    /// The trace vehicles known so far: SUMO id, first and last instant [s] (a last not
+    /// known yet is +inf).
+    fn trace_presence(&self) -> Vec<(String, f64, f64)> {
+        let secs = |t: SimTime| if t == SimTime::MAX { f64::INFINITY } else { t.as_secs_f64() };
+        self.sc.trace.as_ref().map_or_else(Vec::new, |t| {
+            let r = t.roster();
+            (0..r.entered() as NodeId)
+                .filter_map(|j| Some((r.name(j)?, r.span(j)?)))
+                .map(|(n, (a, b))| (n, secs(a), secs(b)))
+                .collect()
+        })
+    }
+
+    /// Publish `/v2x/scenario` with the trace's presence as known now.
+    async fn announce(&mut self, config_json: String) {
+        let trace = self.trace_presence();
+        let mut announce = msgs::Scenario {
+            run_id: self.run_id.clone(),
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            config_json,
+            vehicles: self.sc.vehicles,
+            rsus: self.sc.rsus,
+            sumo_ids: trace.iter().map(|v| v.0.clone()).collect(),
+            present_from_s: trace.iter().map(|v| v.1).collect(),
+            present_to_s: trace.iter().map(|v| v.2).collect(),
+            auth: vec![],
+        };
+        self.announced = self.presence_key();
+        self.key.seal(&mut announce, &self.ends.scenario_pub.gid());
+        let _ = self.ends.scenario_pub.async_publish(announce).await;
+    }
+
+    /// Vehicles entered, and of them, those whose leave is known.
+    fn presence_key(&self) -> (usize, usize) {
+        self.sc.trace.as_ref().map_or((0, 0), |t| {
+            let r = t.roster();
+            let n = r.entered();
+            (n, (0..n as NodeId).filter(|&j| r.span(j).is_some_and(|s| s.1 != SimTime::MAX)).count())
+        })
+    }
+
+    /// On a live trace (SUMO in lock step), announce again when a vehicle has entered
+    /// or left since the last announcement.
+    async fn announce_presence(&mut self) {
+        if self.sc.trace.as_ref().is_none_or(|t| t.roster().is_complete() && self.announced.0 > 0) {
+            return;
+        }
+        if self.presence_key() != self.announced {
+            if let Ok(json) = serde_json::to_string(self.sc.config()) {
+                self.announce(json).await;
+            }
+        }
     }
 
     /// Feed the run's user-facing stream to `sinks` (a recording, a live view).
@@ -182,20 +240,8 @@ impl ChannelSide {
         let neighbours = crate::neighbours::NeighbourWatch::start(ctx, self.opts.domain_id);
         let config_json =
             serde_json::to_string(self.sc.config()).map_err(|e| Ros2Error::Setup(format!("scenario: {e}")))?;
-        let trace = self.sc.trace.as_ref().map_or(&[][..], |t| &t.index.vehicles[..]);
-        let mut announce = msgs::Scenario {
-            run_id: self.run_id.clone(),
-            version: env!("CARGO_PKG_VERSION").to_string(),
-            config_json,
-            vehicles: self.sc.vehicles,
-            rsus: self.sc.rsus,
-            sumo_ids: trace.iter().map(|v| v.name.clone()).collect(),
-            present_from_s: trace.iter().map(|v| v.first.as_secs_f64()).collect(),
-            present_to_s: trace.iter().map(|v| v.last.as_secs_f64()).collect(),
-            auth: vec![],
-        };
-        self.key.seal(&mut announce, &self.ends.scenario_pub.gid());
-        let _ = self.ends.scenario_pub.async_publish(announce).await;
+        // (A live trace's vehicles enter as SUMO runs: it is announced again as they do.)
+        self.announce(config_json).await;
         tracing::info!(run = %self.run_id, nodes = self.sc.nodes(), "scenario published; waiting for the nodes");
         let up_stream = up_sub.async_stream();
         futures::pin_mut!(up_stream);
@@ -334,6 +380,7 @@ impl ChannelSide {
             }
         }
         pacer.publish(t, &self.sc, &sim.engine, &self.ends, sim.scene.as_mut()).await;
+        self.announce_presence().await;
         if pacer.progress_due(t) {
             progress(t);
         }

@@ -23,7 +23,9 @@ enum Life {
 #[derive(Debug, Clone)]
 pub(super) struct TraceMotion {
     life: Life,
-    first: SimTime,
+    /// When it enters (a live trace: where a dormant vehicle looks again).
+    wake: Option<SimTime>,
+    /// Its last instant (`SimTime::MAX` until it is in its last step).
     last: SimTime,
     /// The step of the current sample.
     step: u64,
@@ -35,17 +37,16 @@ pub(super) struct TraceMotion {
 
 impl TraceMotion {
     pub(super) fn new(sc: &Scenario, id: crate::protocol::NodeId) -> TraceMotion {
-        let v = sc.trace_vehicle(id).expect("a trace vehicle");
-        if let Some(t) = &sc.trace {
-            t.expect(id);
-        }
-        TraceMotion { life: Life::Dormant, first: v.first, last: v.last, step: v.first_step, sample: None, next: None }
+        let trace = sc.trace.as_ref().expect("a trace vehicle");
+        trace.expect(id);
+        let wake = trace.wake(id, SimTime::ZERO);
+        TraceMotion { life: Life::Dormant, wake, last: SimTime::MAX, step: 0, sample: None, next: None }
     }
 
     /// Its next motion event: entering, or reaching the next sample.
     pub(super) fn next_event(&self) -> Option<SimTime> {
         match self.life {
-            Life::Dormant => Some(self.first),
+            Life::Dormant => self.wake,
             Life::Present => self.next.map(|n| n.0),
             Life::Gone => None,
         }
@@ -92,16 +93,34 @@ impl Vehicle {
     /// has come, else it stays dormant. False for any other vehicle (it starts now).
     pub(super) fn trace_start(&mut self, now: SimTime) -> bool {
         let Some(m) = self.trace_state() else { return false };
-        if m.life == Life::Dormant && m.first <= now {
+        if m.life == Life::Dormant && self.entered_by(now) {
             self.trace_motion(now);
         }
         true
     }
 
+    /// Whether the trace has this vehicle enter at or before `now`.
+    fn entered_by(&self, now: SimTime) -> bool {
+        self.sc.trace_span(self.id, now).is_some_and(|(first, _)| first <= now)
+    }
+
     /// A trace vehicle that has not entered and does not enter at `now`: a step does
     /// nothing (no timer of its runs before it enters).
     pub(super) fn trace_dormant_at(&self, now: SimTime) -> bool {
-        self.trace_state().is_some_and(|m| m.life == Life::Dormant && now < m.first)
+        self.trace_state().is_some_and(|m| m.life == Life::Dormant) && !self.entered_by(now)
+    }
+
+    /// A dormant trace vehicle was stepped at `now` and did not enter: on a live trace it
+    /// looks again at the next instant the trace is known to (a file's trace knows
+    /// its first instant from the start).
+    pub(super) fn trace_poll(&mut self, now: SimTime) {
+        let sc = Arc::clone(&self.sc);
+        let id = self.id;
+        if let (Motion::Trace(m), Some(t)) = (&mut self.motion, sc.trace.as_ref()) {
+            if m.life == Life::Dormant && !t.roster().is_complete() {
+                m.wake = t.wake(id, now);
+            }
+        }
     }
 
     /// A trace vehicle that has left.
@@ -127,8 +146,13 @@ impl Vehicle {
                     return;
                 };
                 m.life = Life::Present;
+                m.wake = None;
                 m.sample = Some(first);
+                m.step = trace.roster().first_step(self.id).unwrap_or(0);
                 m.next = next;
+                if m.next.is_none() {
+                    m.last = t0;
+                }
                 self.kin = segment(t0, &first, m.next.as_ref());
                 self.begin(now);
             }
@@ -138,6 +162,10 @@ impl Vehicle {
                 m.step += 1;
                 m.sample = Some(s1);
                 m.next = trace.advance(self.id, k);
+                if m.next.is_none() {
+                    // Its last sample: it leaves at this instant.
+                    m.last = t1;
+                }
                 self.kin = segment(t1, &s1, m.next.as_ref());
                 self.out.push_back(Uplink::Kinematics(self.kin));
             }
@@ -195,7 +223,7 @@ impl Vehicle {
             reactive_after_tx_end: Reactivity::None,
         };
         match m.life {
-            Life::Dormant => Some(idle(Some(m.first))),
+            Life::Dormant => Some(idle(m.wake)),
             Life::Gone => Some(idle(None)),
             Life::Present if m.next.is_none() => {
                 // Its leave is an active event: it is stepped at its last instant.
