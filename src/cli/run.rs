@@ -64,7 +64,6 @@ fn with_sumo(
         from_s,
         duration_s: config.duration_s,
         step_s,
-        slots,
         egos,
     };
     let (live, info) = v2x_sumo::live::Live::start(&opts, Arc::clone(&roster))?;

@@ -400,18 +400,6 @@ impl Trace {
         self.roster.span(j)
     }
 
-    /// Whether vehicle `j` exists at `t`: `first ≤ t ≤ last`.
-    #[inline]
-    pub fn present(&self, j: NodeId, t: SimTime) -> bool {
-        self.span(j, t).is_some_and(|(a, b)| a <= t && t <= b)
-    }
-
-    /// Whether vehicle `j` entered strictly before `from` and leaves at or after `to`.
-    #[inline]
-    pub fn present_over(&self, j: NodeId, from: SimTime, to: SimTime) -> bool {
-        self.span(j, to).is_some_and(|(a, b)| a < from && to <= b)
-    }
-
     /// When dormant vehicle `j`, last stepped at `after`, wakes: its first instant if it
     /// is known, None if it never enters, else the latest instant up to which the trace is
     /// known (a step after `after`, where it looks again).

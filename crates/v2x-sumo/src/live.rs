@@ -21,7 +21,7 @@
 use crate::launch::{begin_s, sumo_binary, version, FcdWriter, SumoError};
 use crate::traci::{Traci, TraciError, VehicleState};
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 use v2x_core::protocol::NodeId;
 use v2x_core::time::SimTime;
@@ -41,8 +41,6 @@ pub struct LiveOptions {
     pub duration_s: f64,
     /// SUMO's step [s].
     pub step_s: f64,
-    /// Node ids for SUMO's vehicles: the most that may enter during the run.
-    pub slots: usize,
     /// External vehicles that are egos: their node id and their vehicle id in SUMO.
     pub egos: Vec<(NodeId, String)>,
 }
@@ -286,11 +284,6 @@ impl Live {
             .map_err(|e| SumoError::Write(self.fcd.display().to_string(), e.to_string()))?;
         self.tally.sha256 = sha;
         Ok(self.tally.clone())
-    }
-
-    /// The trace file.
-    pub fn fcd(&self) -> &Path {
-        &self.fcd
     }
 }
 
